@@ -1,0 +1,28 @@
+# The two commands of the README: `make book` and `make test`. Python 3.11+ is all they need.
+PYTHON ?= python3
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+
+.PHONY: book test unit site-test clean
+
+$(STAMP): requirements.txt pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -r requirements.txt
+	$(PY) -m pip install --quiet --no-deps -e .
+	touch $(STAMP)
+
+## Build the book: executes every notebook, warnings as errors; prints where the site is.
+book: $(STAMP)
+	$(PY) tools/build_book.py
+
+## Unit tests, then a cold build of the whole book, then checks on the built HTML.
+test: $(STAMP)
+	$(PY) -m pytest tests/unit
+	rm -rf _build
+	$(PY) tools/build_book.py
+	$(PY) -m pytest tests/site
+
+clean:
+	rm -rf _build book/_extra

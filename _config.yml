@@ -1,0 +1,33 @@
+# Jupyter Book 1.x configuration (see shared/TOOLCHAIN.md for why each line is here).
+title: "The Cierva C.30 rotor head: an executable report"
+author: "c30-rotor-book contributors, after J. Barranco Alba (UC3M, 2018)"
+copyright: "2026"
+only_build_toc_files: true
+exclude_patterns: [".*", "**/.*", ".venv", "**/.venv", "node_modules", "_build", "tests", "tools", "benchmarks", "README.md", "c30lib"]
+
+execute:
+  execute_notebooks: force        # every build executes every notebook
+  raise_on_error: true            # a cell that raises fails the build
+  timeout: 600
+  stderr_output: remove-warn
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  use_multitoc_numbering: true
+
+parse:
+  myst_enable_extensions: [dollarmath, amsmath, colon_fence, deflist]
+
+sphinx:
+  extra_extensions:
+    - sphinx-mathjax-offline
+  config:
+    html_extra_path: ["book/_extra"]
+    html_context:
+      default_mode: light
+    html_show_sourcelink: false
+    nb_ipywidgets_js: {}
+    html_theme_options:
+      search_bar_text: "Search this book..."

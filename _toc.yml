@@ -1,0 +1,13 @@
+format: jb-book
+root: book/intro
+parts:
+  - caption: The friction-damper disc
+    numbered: true
+    chapters:
+      - file: notebooks/ch2_state_of_the_art
+      - file: notebooks/ch3_material_research
+      - file: notebooks/ch6_planning_budget
+  - caption: About the source
+    chapters:
+      - file: book/notes_on_source
+      - file: book/references

@@ -1,0 +1,131 @@
+"""Project planning and budget (thesis chapter 6, Tables 6.1-6.6, eqs. 6.1-6.4).
+
+The inputs are the thesis's (hours, rates, prices); every total is computed here. Money is in
+euros, converted from US dollars at the thesis's 0.85 EUR/USD where a price was quoted in dollars.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pandas as pd
+
+from ._validate import require_non_negative, require_positive
+
+#: Hours per stage of the project (Table 6.1).
+HOURS = {
+    "Background & problem definition": 15,
+    "Documentation collection & research": 25,
+    "Model characterisation": 100,
+    "Code preparation & post-processing": 135,
+    "Results collection & processing": 20,
+    "Document preparation": 140,
+    "Tutorial meetings & planning": 15,
+}
+#: Sub-tasks of each stage, as labelled in the Gantt chart of Fig. D.1 (its dates are lost).
+SUBTASKS = {
+    "Background & problem definition": ["1.1 History review", "1.2 Defining background, context & motivation",
+                                        "1.3 Specifying project scope", "1.4 Structuring & arranging document chapters"],
+    "Documentation collection & research": ["2.1 Finding appropriate literature & regulations",
+                                            "2.2 Gathering information",
+                                            "2.3 Summarising & contextualising information"],
+    "Model characterisation": ["3.1 Defining assumptions & simulation method",
+                               "3.2 Defining reference frames & transformations", "3.3 Constructing model & algebra",
+                               "3.4 Retrieving required data & parameters", "3.5 Defining material selection criteria",
+                               "3.6 Gathering materials & properties"],
+    "Code preparation & post-processing": ["4.1 Writing code in MATLAB", "4.2 Optimising/correcting code & computing",
+                                           "4.3 Formatting plots"],
+    "Results collection & processing": ["5.1 Retrieving simulation results from code execution",
+                                        "5.2 Discussing material results & selecting best choice"],
+    "Document preparation": ["6.1 Formatting report document in LaTeX", "6.2 Report writing",
+                             "6.3 Document editing"],
+    "Tutorial meetings & planning": ["7.1 Preparing agenda, documentation & minutes",
+                                     "7.2 Meeting/contacting tutor & discussing process",
+                                     "7.3 Arranging & exporting planning to chart"],
+}
+#: Hourly rate for the student and for the manufacturing technician [EUR/h] (section 6.2.1).
+HOURLY_RATE = 15.0
+#: The technician's time to cast and turn all units: "a working day (about 9 h)" [h].
+MANUFACTURING_HOURS = 9.0
+#: Computer: investment [EUR], useful life [years], and the project's length [years] (6.2.2).
+COMPUTER_INVESTMENT, COMPUTER_LIFESPAN, PROJECT_YEARS = 1200.0, 10.0, 0.5
+#: Software licences [EUR] (Table 6.4).
+SOFTWARE = {"MATLAB (student suite)": 69.0, "XFLR5": 0.0}
+#: Exchange rate used for the material price [EUR per USD] (Table 6.5 footnote).
+EUR_PER_USD = 0.85
+#: Disc geometry for the material estimate: outer diameter [m], thickness [m], waste allowance (6.2.4).
+DISC_OUTER_DIAMETER, DISC_THICKNESS, WASTE_ALLOWANCE = 0.140, 0.005, 0.5
+#: Friction discs on the aircraft: two per damper, three blades.
+DISC_COUNT = 6
+
+
+def time_table() -> pd.Series:
+    """Table 6.1: hours per stage [h], with the total."""
+    s = pd.Series(HOURS, dtype=float, name="hours")
+    return pd.concat([s, pd.Series({"Total": s.sum()}, name="hours")])
+
+
+def labour_table() -> pd.DataFrame:
+    """Table 6.2: cost of labour [EUR]."""
+    student_hours = float(sum(HOURS.values()))
+    t = pd.DataFrame({"rate_eur_h": [HOURLY_RATE, HOURLY_RATE], "hours": [student_hours, MANUFACTURING_HOURS]},
+                     index=["Student", "Manufacturer"])
+    t["cost_eur"] = t["rate_eur_h"] * t["hours"]
+    t.loc["Total"] = [math.nan, math.nan, t["cost_eur"].sum()]
+    return t
+
+
+def depreciation(investment: float, lifespan: float) -> float:
+    """Linear depreciation per year, investment / lifespan (eq. 6.1) [EUR/year]."""
+    require_non_negative("investment", investment, "EUR")
+    require_positive("lifespan", lifespan, "years")
+    return investment / lifespan
+
+
+def equipment_table() -> pd.DataFrame:
+    """Table 6.3: cost of equipment, depreciation x period (eqs. 6.1-6.2) [EUR]."""
+    d = depreciation(COMPUTER_INVESTMENT, COMPUTER_LIFESPAN)
+    t = pd.DataFrame({"investment_eur": [COMPUTER_INVESTMENT], "lifespan_years": [COMPUTER_LIFESPAN],
+                      "depreciation_eur_year": [d], "cost_eur": [d * PROJECT_YEARS]}, index=["Computer"])
+    t.loc["Total"] = [math.nan, math.nan, math.nan, t["cost_eur"].sum()]
+    return t
+
+
+def software_table() -> pd.Series:
+    """Table 6.4: cost of software [EUR]."""
+    s = pd.Series(SOFTWARE, dtype=float, name="cost_eur")
+    return pd.concat([s, pd.Series({"Total": s.sum()}, name="cost_eur")])
+
+
+def disc_reference_volume(outer_diameter: float, thickness: float, waste_allowance: float) -> float:
+    """Raw-material volume of one disc, (pi/4) D_o^2 t (1 + waste) (eq. 6.3) [m^3]."""
+    require_positive("outer_diameter", outer_diameter, "m")
+    require_positive("thickness", thickness, "m")
+    require_non_negative("waste_allowance", waste_allowance, "(fraction)")
+    return math.pi / 4.0 * outer_diameter**2 * thickness * (1.0 + waste_allowance)
+
+
+def material_cost(cost_per_kg: float, density: float, volume: float, count: int) -> float:
+    """Cost of raw material for ``count`` discs, C rho n V (eq. 6.4) [currency of cost_per_kg]."""
+    require_non_negative("cost_per_kg", cost_per_kg, "per kg")
+    require_positive("density", density, "kg/m^3")
+    require_positive("volume", volume, "m^3")
+    if isinstance(count, bool) or not isinstance(count, int) or count < 1:
+        raise ValueError(f"count must be an integer >= 1; got {count!r}")
+    return cost_per_kg * density * count * volume
+
+
+def material_table(cost_usd_per_kg: float, density: float, name: str) -> pd.DataFrame:
+    """Table 6.5: raw material for the six discs of the chosen material [USD, EUR]."""
+    v = disc_reference_volume(DISC_OUTER_DIAMETER, DISC_THICKNESS, WASTE_ALLOWANCE)
+    usd = material_cost(cost_usd_per_kg, density, v, DISC_COUNT)
+    return pd.DataFrame({"volume_per_disc_m3": [v], "cost_usd": [usd], "cost_eur": [usd * EUR_PER_USD]},
+                        index=[name])
+
+
+def total_table(material_eur: float) -> pd.Series:
+    """Table 6.6: total cost [EUR] by category, with the total."""
+    s = pd.Series({"Labour": labour_table().at["Total", "cost_eur"],
+                   "Equipment": equipment_table().at["Total", "cost_eur"],
+                   "Software": software_table()["Total"], "Material": material_eur}, name="cost_eur")
+    return pd.concat([s, pd.Series({"Total": s.sum()}, name="cost_eur")])

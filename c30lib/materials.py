@@ -1,0 +1,216 @@
+"""The thesis's candidate materials and its reading of the selection method (chapter 3, appendix B).
+
+This module holds what is specific to the C.30 damper disc: the 22 candidates
+(``data/materials.csv``), the MDL judgements of Table 3.3, the direction of each property, and
+the readings the thesis took where its text is silent, each established by reproducing its
+printed tables (see the book page "Notes on the source"):
+
+* the friction range enters the ranking as its mid-point (Table B.2's friction column is
+  ``mid / max(mid)``: 0.648 for steels, 0.602 for cast irons, 0.731 for Ti-6Al-4V, 0.852 for the
+  composites);
+* the compressive strength of the ranking is Table 3.5's ``Sm`` (Table B.2: ``Sm / 960``);
+* the thermal conductivity is scaled by 167 W/(m K), the value of 356.0, not by the column
+  maximum 172 W/(m K) of 852.0 (Table B.2 prints 105 W/(m K) as 0.629 = 105/167).
+
+:data:`THESIS_REFERENCE` holds that last reading; :func:`thesis_ranking` uses it when
+``as_printed=True`` (the reproduction) and eq. 3.3 as written otherwise.
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+
+import numpy as np
+import pandas as pd
+
+from .selection import dl_weights, mdl_weights, rank_materials
+
+#: The six weighted properties, in the order of Table 3.3, and their units in the data file.
+PROPERTIES = {
+    "density": "kg/m^3",
+    "friction_coefficient": "-",
+    "compressive_strength": "MPa",
+    "tensile_strength": "MPa",
+    "specific_heat": "J/(kg K)",
+    "thermal_conductivity": "W/(m K)",
+}
+
+#: Direction of each property (thesis section 3.1 and eqs. 3.3/3.4): only density is better low.
+HIGHER_IS_BETTER = {
+    "density": False,
+    "friction_coefficient": True,
+    "compressive_strength": True,
+    "tensile_strength": True,
+    "specific_heat": True,
+    "thermal_conductivity": True,
+}
+
+#: MDL judgements of thesis Table 3.3: ``(a, b): score a earns against b`` (b earns 4 - score).
+THESIS_JUDGEMENTS = {
+    ("density", "friction_coefficient"): 3,
+    ("density", "compressive_strength"): 3,
+    ("density", "tensile_strength"): 3,
+    ("density", "specific_heat"): 1,
+    ("density", "thermal_conductivity"): 1,
+    ("friction_coefficient", "compressive_strength"): 1,
+    ("friction_coefficient", "tensile_strength"): 1,
+    ("friction_coefficient", "specific_heat"): 1,
+    ("friction_coefficient", "thermal_conductivity"): 1,
+    ("compressive_strength", "tensile_strength"): 2,
+    ("compressive_strength", "specific_heat"): 1,
+    ("compressive_strength", "thermal_conductivity"): 1,
+    ("tensile_strength", "specific_heat"): 1,
+    ("tensile_strength", "thermal_conductivity"): 1,
+    ("specific_heat", "thermal_conductivity"): 3,
+}
+
+#: The example of thesis Table 2.1 (after Dehghan-Manshadi et al.), goals A-E: DL scores ...
+TABLE_2_1_DL = {("A", "B"): 1, ("A", "C"): 1, ("A", "D"): 1, ("A", "E"): 0, ("B", "C"): 0,
+                ("B", "D"): 0, ("B", "E"): 0, ("C", "D"): 1, ("C", "E"): 0, ("D", "E"): 0}
+#: ... and the MDL scores of the same decisions (A-E and C-D judged similar: 2 each).
+TABLE_2_1_MDL = {("A", "B"): 3, ("A", "C"): 3, ("A", "D"): 3, ("A", "E"): 2, ("B", "C"): 1,
+                 ("B", "D"): 1, ("B", "E"): 1, ("C", "D"): 2, ("C", "E"): 1, ("D", "E"): 1}
+
+#: Scaling reference the thesis used instead of the column maximum (see module docstring) [W/(m K)].
+THESIS_REFERENCE = {"thermal_conductivity": 167.0}
+
+_COLUMNS = {
+    "family": str, "type": str, "grade": str,
+    "density_kg_m3": float, "specific_heat_J_kgK": float, "thermal_conductivity_W_mK": float,
+    "friction_coefficient_min": float, "friction_coefficient_max": float,
+    "tensile_strength_MPa": float, "strength_b_MPa": float, "compressive_strength_MPa": float,
+    "cost_usd_per_kg": float,
+}
+
+
+def validate_materials(table: pd.DataFrame) -> pd.DataFrame:
+    """Check a candidate-materials table in the layout of ``data/materials.csv``.
+
+    Raises
+    ------
+    ValueError
+        A missing column; a missing, non-numeric or non-positive value; a friction range with
+        min > max; a duplicated grade. The message names the row (grade) and the column.
+    """
+    if not isinstance(table, pd.DataFrame):
+        raise ValueError(f"table must be a pandas DataFrame; got {type(table).__name__}")
+    missing = [c for c in _COLUMNS if c not in table.columns and not (c == "grade" and table.index.name == "grade")]
+    if missing:
+        raise ValueError(f"materials table is missing column(s) {missing!r}")
+    t = table.reset_index() if table.index.name == "grade" else table.copy()
+    grades = t["grade"].astype(str)
+    dup = grades[grades.duplicated()].unique().tolist()
+    if dup:
+        raise ValueError(f"materials table: grade(s) {dup!r} appear more than once (column 'grade')")
+    out = pd.DataFrame(index=pd.Index(grades, name="grade"))
+    for c, kind in _COLUMNS.items():
+        if c == "grade":
+            continue
+        raw = t[c].to_numpy()
+        if kind is str:
+            for g, v in zip(grades, raw):
+                if pd.isna(v) or str(v).strip() == "":
+                    raise ValueError(f"row {g!r}, column {c!r}: value is missing")
+            out[c] = [str(v) for v in raw]
+            continue
+        vals = pd.to_numeric(pd.Series(raw), errors="coerce").to_numpy()
+        for g, v, r in zip(grades, vals, raw):
+            if r is None or (isinstance(r, float) and np.isnan(r)) or (isinstance(r, str) and r.strip() == ""):
+                raise ValueError(f"row {g!r}, column {c!r}: value is missing")
+            if isinstance(r, bool) or np.isnan(v):
+                raise ValueError(f"row {g!r}, column {c!r}: value {r!r} is not numeric")
+            if not np.isfinite(v) or v <= 0:
+                raise ValueError(f"row {g!r}, column {c!r}: value {r!r} must be finite and > 0")
+        out[c] = vals.astype(float)
+    bad = out.index[out["friction_coefficient_min"] > out["friction_coefficient_max"]].tolist()
+    if bad:
+        g = bad[0]
+        raise ValueError(
+            f"row {g!r}, columns 'friction_coefficient_min'/'friction_coefficient_max': range "
+            f"{out.at[g, 'friction_coefficient_min']}-{out.at[g, 'friction_coefficient_max']} has min > max")
+    return out
+
+
+def load_materials(path=None) -> pd.DataFrame:
+    """The 22 candidate materials (thesis Tables B.1, B.2 and 3.5), validated, indexed by grade.
+
+    Parameters
+    ----------
+    path : path-like, optional
+        Another file in the same layout; default: the packaged ``data/materials.csv``.
+    """
+    if path is None:
+        with resources.as_file(resources.files("c30lib") / "data" / "materials.csv") as p:
+            raw = pd.read_csv(p, comment="#", dtype={"grade": str})
+    else:
+        raw = pd.read_csv(path, comment="#", dtype={"grade": str})
+    return validate_materials(raw)
+
+
+def property_table(materials: pd.DataFrame, friction: str = "mean") -> pd.DataFrame:
+    """The six weighted properties (plus cost) of each material, one number per property.
+
+    Parameters
+    ----------
+    materials : DataFrame
+        As returned by :func:`load_materials`.
+    friction : {"mean", "min", "max"}
+        How a friction range becomes one number. The thesis's ranking uses the mid-point
+        ("mean"); its Table 3.5 uses the minimum.
+
+    Returns
+    -------
+    DataFrame
+        Columns ``density`` [kg/m^3], ``friction_coefficient`` [-], ``compressive_strength``
+        [MPa], ``tensile_strength`` [MPa], ``specific_heat`` [J/(kg K)],
+        ``thermal_conductivity`` [W/(m K)], ``cost`` [US$/kg]. Strengths stay in MPa: scaling
+        is unit-free, and the table is for display as much as for computing.
+    """
+    m = validate_materials(materials)
+    lo, hi = m["friction_coefficient_min"], m["friction_coefficient_max"]
+    choices = {"mean": (lo + hi) / 2.0, "min": lo, "max": hi}
+    if friction not in choices:
+        raise ValueError(f"friction must be 'mean', 'min' or 'max'; got {friction!r}")
+    return pd.DataFrame({
+        "density": m["density_kg_m3"],
+        "friction_coefficient": choices[friction],
+        "compressive_strength": m["compressive_strength_MPa"],
+        "tensile_strength": m["tensile_strength_MPa"],
+        "specific_heat": m["specific_heat_J_kgK"],
+        "thermal_conductivity": m["thermal_conductivity_W_mK"],
+        "cost": m["cost_usd_per_kg"],
+    }, index=m.index)
+
+
+def thesis_weights() -> pd.Series:
+    """MDL weights of the six properties from the judgements of Table 3.3."""
+    return mdl_weights(THESIS_JUDGEMENTS, properties=list(PROPERTIES))
+
+
+def thesis_ranking(materials: pd.DataFrame | None = None, *, as_printed: bool = True,
+                   friction: str = "mean") -> pd.DataFrame:
+    """Table 3.4 / B.2: the candidates ranked by FoM with the thesis's weights.
+
+    Parameters
+    ----------
+    materials : DataFrame, optional
+        Default: :func:`load_materials`.
+    as_printed : bool
+        True: scale conductivity by 167 W/(m K) as the thesis did (:data:`THESIS_REFERENCE`).
+        False: scale every property by its column's max/min, as eqs. 3.3/3.4 say.
+    friction : {"mean", "min", "max"}
+        See :func:`property_table`.
+    """
+    m = load_materials() if materials is None else materials
+    props = property_table(m, friction)
+    ranked = rank_materials(props, thesis_weights(), HIGHER_IS_BETTER, cost="cost", density="density",
+                            reference=THESIS_REFERENCE if as_printed else None)
+    info = validate_materials(m)[["family", "type"]]
+    return info.reindex(ranked.index).join(ranked)
+
+
+def family_means(scaled: pd.DataFrame, materials: pd.DataFrame) -> pd.DataFrame:
+    """Average scaled property per material family (the data of thesis Fig. B.1)."""
+    fam = validate_materials(materials)["family"].reindex(scaled.index)
+    cols = [c for c in PROPERTIES if c in scaled.columns]
+    return scaled[cols].groupby(fam, sort=False).mean()

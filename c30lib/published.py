@@ -1,0 +1,50 @@
+"""The thesis's printed numbers, and how a computed number is said to agree with one.
+
+The transcriptions live in ``c30lib/data/published/`` (one CSV per thesis table, each with a
+header citing its table and the digits printed). A computed value *agrees* with a printed one
+when it rounds to it: ``|computed - printed| <= 0.5 * 10**-decimals`` (plus 1e-9 for binary
+round-off). That is the tolerance the printed digits allow, no more.
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+
+import numpy as np
+import pandas as pd
+
+_TABLES = ("table_2_1", "table_3_3", "table_3_4", "table_3_5", "table_b2_scaled", "budget")
+
+
+def published(name: str) -> pd.DataFrame:
+    """Load the transcription of a thesis table.
+
+    Parameters
+    ----------
+    name : str
+        One of ``"table_2_1"``, ``"table_3_3"``, ``"table_3_4"``, ``"table_3_5"``,
+        ``"table_b2_scaled"``, ``"budget"``.
+    """
+    if name not in _TABLES:
+        raise ValueError(f"name must be one of {_TABLES}; got {name!r}")
+    path = resources.files("c30lib") / "data" / "published" / f"{name}.csv"
+    with resources.as_file(path) as p:
+        return pd.read_csv(p, comment="#", dtype={"grade": str})
+
+
+def agrees(computed, printed, decimals: int):
+    """True where ``computed`` rounds to ``printed`` at ``decimals`` decimals (vectorised)."""
+    if isinstance(decimals, bool) or not isinstance(decimals, int):
+        raise ValueError(f"decimals must be an integer; got {decimals!r}")
+    c = np.asarray(computed, dtype=float)
+    p = np.asarray(printed, dtype=float)
+    return np.abs(c - p) <= 0.5 * 10.0 ** (-decimals) + 1e-9
+
+
+def side_by_side(computed: pd.Series, printed: pd.Series, decimals: int, name: str) -> pd.DataFrame:
+    """Three columns for a book table: computed, printed and whether they agree."""
+    c = computed.astype(float)
+    p = printed.reindex(c.index).astype(float)
+    return pd.DataFrame({f"{name} (computed)": c.round(decimals + 2),
+                         f"{name} (thesis)": p,
+                         f"{name} agrees": agrees(c, p, decimals)}, index=c.index)

@@ -1,0 +1,48 @@
+"""Unit conversions used at the edges of the library.
+
+Inside :mod:`c30lib` every quantity is SI and every angle is in radians; degrees, rpm, pounds,
+inches and MPa appear only where data enter (thesis tables) or results leave (tables, figures).
+"""
+
+from __future__ import annotations
+
+import math
+
+#: One inch [m] (exact, international inch).
+INCH = 0.0254
+#: One pound-force [N] (exact: 0.45359237 kg x standard gravity).
+POUND_FORCE = 0.45359237 * 9.80665
+#: One megapascal [Pa].
+MEGAPASCAL = 1.0e6
+#: Revolutions per minute in [rad/s].
+RPM = 2.0 * math.pi / 60.0
+
+
+def deg_to_rad(angle_deg: float) -> float:
+    """Degrees to radians."""
+    return angle_deg * math.pi / 180.0
+
+
+def rad_to_deg(angle_rad: float) -> float:
+    """Radians to degrees."""
+    return angle_rad * 180.0 / math.pi
+
+
+def rpm_to_rad_s(speed_rpm: float) -> float:
+    """Rotational speed from [rpm] to [rad/s]."""
+    return speed_rpm * RPM
+
+
+def rad_s_to_rpm(speed_rad_s: float) -> float:
+    """Rotational speed from [rad/s] to [rpm]."""
+    return speed_rad_s / RPM
+
+
+def lbf_to_newton(force_lbf: float) -> float:
+    """Force from pound-force to [N]."""
+    return force_lbf * POUND_FORCE
+
+
+def inch_to_metre(length_in: float) -> float:
+    """Length from inches to [m]."""
+    return length_in * INCH
