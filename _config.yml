@@ -23,6 +23,8 @@ parse:
 sphinx:
   extra_extensions:
     - sphinx-mathjax-offline
+  local_extensions:
+    c30_offline: book/_ext
   config:
     html_extra_path: ["book/_extra"]
     html_context:

@@ -29,7 +29,7 @@ def published(name: str) -> pd.DataFrame:
         raise ValueError(f"name must be one of {_TABLES}; got {name!r}")
     path = resources.files("c30lib") / "data" / "published" / f"{name}.csv"
     with resources.as_file(path) as p:
-        return pd.read_csv(p, comment="#", dtype={"grade": str})
+        return pd.read_csv(p, comment="#", dtype={"grade": str, "table": str, "item": str})
 
 
 def agrees(computed, printed, decimals: int):

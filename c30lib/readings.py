@@ -70,4 +70,5 @@ def cost_for_rank(ranked: pd.DataFrame, grade: str, target_rank: int) -> float:
     # To be at target_rank it must beat the material now at that place among the others.
     rival = others.iloc[target_rank - 1]
     row = ranked.loc[grade]
-    return float(row["iop"] / (rival["fom"] * row["density"]))
+    density = row["cost_per_volume"] / row["cost_per_mass"]
+    return float(row["iop"] / (rival["fom"] * density))

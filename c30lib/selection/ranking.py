@@ -36,20 +36,22 @@ def rank_materials(table: pd.DataFrame, weights: Mapping[Hashable, float] | pd.S
     Returns
     -------
     DataFrame
-        Sorted best first, indexed like ``table``: the scaled properties, ``iop``, ``cost``,
-        ``density``, ``fom`` (IoP per unit-volume cost [m^3 per cost unit]), ``rank`` (1 = best),
+        Sorted best first, indexed like ``table``: the scaled properties, ``iop``,
+        ``cost_per_mass`` (C), ``cost_per_volume`` (C rho), ``fom`` (IoP / (C rho) [m^3 per cost
+        unit]), ``rank`` (1 = best),
         ``delta_iop_pct`` and ``delta_cost_pct`` (increments with respect to rank 1, percent).
         Ties in FoM keep the table's order.
     """
     extra = validate_table(table, [cost, density])
     scored = index_of_performance(table, weights, higher_is_better, reference)
-    scored["cost"] = extra[cost]
-    scored["density"] = extra[density]
-    scored["fom"] = scored["iop"] / (scored["cost"] * scored["density"])
+    # The scaled columns keep the property names, so the raw inputs of the FoM get their own.
+    scored["cost_per_mass"] = extra[cost]
+    scored["cost_per_volume"] = extra[cost] * extra[density]
+    scored["fom"] = scored["iop"] / scored["cost_per_volume"]
     order = np.argsort(-scored["fom"].to_numpy(), kind="stable")
     ranked = scored.iloc[order].copy()
     ranked["rank"] = np.arange(1, len(ranked) + 1)
     first = ranked.iloc[0]
     ranked["delta_iop_pct"] = (ranked["iop"] / first["iop"] - 1.0) * 100.0
-    ranked["delta_cost_pct"] = (ranked["cost"] / first["cost"] - 1.0) * 100.0
+    ranked["delta_cost_pct"] = (ranked["cost_per_mass"] / first["cost_per_mass"] - 1.0) * 100.0
     return ranked

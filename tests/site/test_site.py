@@ -1,0 +1,77 @@
+"""Checks on the built HTML site (run by `make test` after the cold build)."""
+
+import re
+from html.parser import HTMLParser
+from pathlib import Path
+
+import pytest
+
+SITE = Path(__file__).resolve().parents[2] / "_build" / "html"
+#: Pages that must carry plotly figures, and how many.
+FIGURES = {"notebooks/ch2_state_of_the_art.html": 1, "notebooks/ch3_material_research.html": 3,
+           "notebooks/ch6_planning_budget.html": 2}
+PAGES = ["book/intro.html", "book/notes_on_source.html", "book/references.html", *FIGURES]
+
+
+class _Refs(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.refs = []
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        for key in ("src", "href"):
+            if key in a and a[key] and (tag in ("script", "img", "iframe", "source", "embed")
+                                        or (tag == "link" and key == "href")):
+                self.refs.append((tag, a[key]))
+
+
+def _read(page):
+    p = SITE / page
+    if not p.exists():
+        pytest.fail(f"{p} missing: build the book first (make book)")
+    return p.read_text(encoding="utf-8")
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_page_loads_nothing_from_outside(page):
+    parser = _Refs()
+    parser.feed(_read(page))
+    outside = [r for r in parser.refs if re.match(r"^(https?:)?//", r[1])]
+    assert not outside, outside
+    for host in ("cdn.jsdelivr", "cdnjs", "unpkg.com", "googleapis"):
+        assert host not in _read(page), host
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_no_traceback_on_any_page(page):
+    html = _read(page)
+    assert "Traceback (most recent call last)" not in html
+    assert 'class="output traceback' not in html
+    assert "Error</span>" not in html
+
+
+@pytest.mark.parametrize("page, n", FIGURES.items())
+def test_figure_pages_carry_their_figures(page, n):
+    html = _read(page)
+    assert html.count('class="plotly-graph-div"') == n
+    assert '<script src="../plotly.min.js"></script>' in html
+    assert (SITE / "plotly.min.js").stat().st_size > 1_000_000
+
+
+def test_math_is_typeset_locally():
+    html = _read("notebooks/ch2_state_of_the_art.html")
+    assert "_static/mathjax/tex-chtml.js" in html
+    assert (SITE / "_static" / "mathjax" / "tex-chtml.js").exists()
+
+
+def test_chapter_3_reports_its_reproduction_score():
+    text = _read("notebooks/ch3_material_research.html").replace("&#39;", "'")
+    assert "{'rank agrees': 15, 'ΔIoP % agrees': 22, 'ΔC % agrees': 22}" in text
+    assert "{'μ_min agrees': 22, 'S_m MPa agrees': 22, 'F_comp kN agrees': 22, 'S kPa agrees': 22}" in text
+
+
+def test_notes_page_numbers_were_computed():
+    text = re.sub(r"<[^>]+>", "", _read("book/notes_on_source.html"))
+    assert "reproduce in 22 of\n22 rows" in text or "reproduce in 22 of 22 rows" in text
+    assert "277.0 N m" in text and "261.4 N m" in text
