@@ -46,7 +46,7 @@ def ranking_figure(ranked: pd.DataFrame, printed_rank: pd.Series) -> go.Figure:
     fig = go.Figure(go.Bar(x=ranked["fom"].to_numpy(), y=labels, orientation="h", text=text,
                            marker_color=[_FAMILY_COLOURS.get(f) for f in ranked["family"]], name="FoM"))
     fig.update_layout(title="Figure of merit γ = IoP / (C ρ), computed ranking",
-                      xaxis=dict(type="log", title="γ [m³/US$]"), yaxis=dict(autorange="reversed"),
+                      xaxis=dict(type="log", title="γ [m³/USD]"), yaxis=dict(autorange="reversed"),
                       height=640, margin=dict(l=230))
     return fig
 

@@ -45,6 +45,9 @@ def side_by_side(computed: pd.Series, printed: pd.Series, decimals: int, name: s
     """Three columns for a book table: computed, printed and whether they agree."""
     c = computed.astype(float)
     p = printed.reindex(c.index).astype(float)
-    return pd.DataFrame({f"{name} (computed)": c.round(decimals + 2),
+    shown = c.round(decimals + 2)
+    if decimals == 0 and bool((c == c.round()).all()) and bool((p == p.round()).all()):
+        shown, p = shown.astype(int), p.astype(int)  # counts and ranks read better as integers
+    return pd.DataFrame({f"{name} (computed)": shown,
                          f"{name} (thesis)": p,
                          f"{name} agrees": agrees(c, p, decimals)}, index=c.index)
