@@ -11,6 +11,8 @@ from numbers import Real
 
 
 def _describe(value: object, unit: str) -> str:
+    if hasattr(value, "item") and getattr(value, "shape", None) == ():
+        value = value.item()  # numpy scalars print as plain numbers
     return f"{value!r} {unit}".rstrip() if unit else f"{value!r}"
 
 

@@ -21,7 +21,7 @@ def test_a_notebook_that_raises_fails_the_build_and_removes_the_old_site(tmp_pat
     src.mkdir()
     shutil.copy(ROOT / "_config.yml", src / "_config.yml")
     (src / "_toc.yml").write_text("format: jb-book\nroot: book/intro\nchapters:\n  - file: notebooks/bad\n")
-    (src / "book").mkdir()
+    shutil.copytree(ROOT / "book" / "_ext", src / "book" / "_ext")
     (src / "book" / "intro.md").write_text("# Intro\n\nA page.\n")
     (src / "notebooks").mkdir()
     (src / "notebooks" / "bad.ipynb").write_text(json.dumps(_notebook("raise RuntimeError('deliberate failure')")))
