@@ -72,3 +72,19 @@ def cost_for_rank(ranked: pd.DataFrame, grade: str, target_rank: int) -> float:
     row = ranked.loc[grade]
     density = row["cost_per_volume"] / row["cost_per_mass"]
     return float(row["iop"] / (rival["fom"] * density))
+
+
+def scaling_references(materials: pd.DataFrame | None = None) -> pd.DataFrame:
+    """For each property of the ranking: the value it is scaled by in the thesis and whose it is."""
+    m = load_materials() if materials is None else materials
+    props = property_table(m, "mean")
+    rows = []
+    for c, higher in HIGHER_IS_BETTER.items():
+        col = props[c]
+        extreme = col.max() if higher else col.min()
+        ref = THESIS_REFERENCE.get(c, extreme)
+        holders = ", ".join(col.index[col == ref]) or "(none)"
+        rows.append({"property": c, "scaled as": "value / ref (eq. 3.3)" if higher else "ref / value (eq. 3.4)",
+                     "column max (or min)": extreme, "ref used by the thesis": ref,
+                     "material(s) with that value": holders})
+    return pd.DataFrame(rows)

@@ -148,3 +148,14 @@ def test_direction_and_reference_validation():
         scale_properties(_t(), {"density": False}, {"mass": 1.0})
     with pytest.raises(ValueError, match="must be a pandas DataFrame"):
         scale_properties([[1.0]], {"density": False})
+
+
+def test_scaling_references_are_the_column_extremes_but_conductivity():
+    from c30lib.readings import scaling_references
+    t = scaling_references().set_index("property")
+    assert t.at["density", "ref used by the thesis"] == 1700  # C-Matrix C-Fibres
+    assert t.at["tensile_strength", "ref used by the thesis"] == 1085  # Ti-6Al-4V
+    assert t.at["compressive_strength", "ref used by the thesis"] == 960
+    assert t.at["friction_coefficient", "ref used by the thesis"] == pytest.approx(0.54)
+    assert t.at["thermal_conductivity", "column max (or min)"] == 172
+    assert t.at["thermal_conductivity", "material(s) with that value"] == "356.0"
