@@ -23,7 +23,7 @@ from importlib import resources
 import numpy as np
 import pandas as pd
 
-from .selection import dl_weights, mdl_weights, rank_materials
+from .selection import mdl_weights, rank_materials, validate_table
 
 #: The six weighted properties, in the order of Table 3.3, and their units in the data file.
 PROPERTIES = {
@@ -102,26 +102,14 @@ def validate_materials(table: pd.DataFrame) -> pd.DataFrame:
     dup = grades[grades.duplicated()].unique().tolist()
     if dup:
         raise ValueError(f"materials table: grade(s) {dup!r} appear more than once (column 'grade')")
-    out = pd.DataFrame(index=pd.Index(grades, name="grade"))
-    for c, kind in _COLUMNS.items():
-        if c == "grade":
-            continue
-        raw = t[c].to_numpy()
-        if kind is str:
-            for g, v in zip(grades, raw):
-                if pd.isna(v) or str(v).strip() == "":
-                    raise ValueError(f"row {g!r}, column {c!r}: value is missing")
-            out[c] = [str(v) for v in raw]
-            continue
-        vals = pd.to_numeric(pd.Series(raw), errors="coerce").to_numpy()
-        for g, v, r in zip(grades, vals, raw):
-            if r is None or (isinstance(r, float) and np.isnan(r)) or (isinstance(r, str) and r.strip() == ""):
+    t.index = pd.Index(grades, name="grade")
+    text = [c for c, kind in _COLUMNS.items() if kind is str and c != "grade"]
+    for c in text:
+        for g, v in t[c].items():
+            if pd.isna(v) or str(v).strip() == "":
                 raise ValueError(f"row {g!r}, column {c!r}: value is missing")
-            if isinstance(r, bool) or np.isnan(v):
-                raise ValueError(f"row {g!r}, column {c!r}: value {r!r} is not numeric")
-            if not np.isfinite(v) or v <= 0:
-                raise ValueError(f"row {g!r}, column {c!r}: value {r!r} must be finite and > 0")
-        out[c] = vals.astype(float)
+    numeric = [c for c, kind in _COLUMNS.items() if kind is float]
+    out = t[text].astype(str).join(validate_table(t, numeric))
     bad = out.index[out["friction_coefficient_min"] > out["friction_coefficient_max"]].tolist()
     if bad:
         g = bad[0]
@@ -201,12 +189,10 @@ def thesis_ranking(materials: pd.DataFrame | None = None, *, as_printed: bool = 
     friction : {"mean", "min", "max"}
         See :func:`property_table`.
     """
-    m = load_materials() if materials is None else materials
-    props = property_table(m, friction)
-    ranked = rank_materials(props, thesis_weights(), HIGHER_IS_BETTER, cost="cost", density="density",
-                            reference=THESIS_REFERENCE if as_printed else None)
-    info = validate_materials(m)[["family", "type"]]
-    return info.reindex(ranked.index).join(ranked)
+    m = load_materials() if materials is None else validate_materials(materials)
+    ranked = rank_materials(property_table(m, friction), thesis_weights(), HIGHER_IS_BETTER, cost="cost",
+                            density="density", reference=THESIS_REFERENCE if as_printed else None)
+    return m[["family", "type"]].reindex(ranked.index).join(ranked)
 
 
 def family_means(scaled: pd.DataFrame, materials: pd.DataFrame) -> pd.DataFrame:

@@ -8,18 +8,9 @@ from __future__ import annotations
 
 import pandas as pd
 
-from .materials import HIGHER_IS_BETTER, THESIS_REFERENCE, load_materials, property_table, thesis_weights
+from .materials import HIGHER_IS_BETTER, THESIS_REFERENCE, load_materials, property_table, thesis_ranking
 from .published import agrees, published
-from .selection import rank_materials, scale_properties
-
-
-def ranking_under(friction: str, conductivity_reference: float | None,
-                  materials: pd.DataFrame | None = None) -> pd.DataFrame:
-    """Table 3.4 recomputed with a friction reading and a conductivity reference (None: column max)."""
-    m = load_materials() if materials is None else materials
-    ref = None if conductivity_reference is None else {"thermal_conductivity": conductivity_reference}
-    return rank_materials(property_table(m, friction), thesis_weights(), HIGHER_IS_BETTER,
-                          cost="cost", density="density", reference=ref)
+from .selection import scale_properties
 
 
 def table_3_4_agreement(ranked: pd.DataFrame) -> dict[str, int]:
@@ -38,9 +29,9 @@ def reading_table(materials: pd.DataFrame | None = None) -> pd.DataFrame:
     kmax = float(m["thermal_conductivity_W_mK"].max())
     rows = []
     for friction in ("min", "mean", "max"):
-        for label, ref in ((f"{THESIS_REFERENCE['thermal_conductivity']:g} (356.0)", THESIS_REFERENCE["thermal_conductivity"]),
-                           (f"{kmax:g} (column max, eq. 3.3)", None)):
-            a = table_3_4_agreement(ranking_under(friction, ref, m))
+        for label, as_printed in ((f"{THESIS_REFERENCE['thermal_conductivity']:g} (356.0)", True),
+                                  (f"{kmax:g} (column max, eq. 3.3)", False)):
+            a = table_3_4_agreement(thesis_ranking(m, as_printed=as_printed, friction=friction))
             rows.append({"friction reading": friction, "conductivity scaled by [W/(m K)]": label,
                          "ΔIoP rows agreeing": a["delta_iop"], "ΔC rows agreeing": a["delta_cost"],
                          "ranks agreeing": a["rank"]})

@@ -148,11 +148,10 @@ def index_of_performance(table: pd.DataFrame, weights: Mapping[Hashable, float] 
     extra = [c for c in higher_is_better if c not in w.index]
     if extra:
         raise ValueError(f"higher_is_better names properties without a weight: {extra!r}")
-    direction = {c: higher_is_better[c] if c in higher_is_better else None for c in w.index}
-    missing = [c for c, d in direction.items() if d is None]
+    missing = [c for c in w.index if c not in higher_is_better]
     if missing:
         raise ValueError(f"higher_is_better gives no direction for {missing!r}")
-    scaled = scale_properties(table, direction, reference)
+    scaled = scale_properties(table, {c: higher_is_better[c] for c in w.index}, reference)
     out = scaled.copy()
     out["iop"] = scaled.to_numpy() @ w.reindex(scaled.columns).to_numpy()
     return out

@@ -33,7 +33,7 @@ def test_missing_column():
 
 
 @pytest.mark.parametrize("value, message", [("n/a", "is not numeric"), (None, "value is missing"),
-                                            (0, "must be finite and > 0"), (-1.0, "must be finite and > 0")])
+                                            (0, "must be > 0"), (-1.0, "must be > 0"), (float("inf"), "not finite")])
 def test_bad_value(value, message):
     t = _raw().astype({"specific_heat_J_kgK": object})
     t.loc[t["grade"] == "AISI 410", "specific_heat_J_kgK"] = value
