@@ -1,0 +1,179 @@
+"""Equations of motion of the blade (thesis eq. 4.43) as a first-order system.
+
+State ``y = [beta, xi, beta_dot, xi_dot]`` (flap up, lag back; rad and rad/s), time t [s],
+azimuth psi = Omega t. Euler's equation about the hinge H, which moves on a circle of radius e,
+
+    I_H alpha + omega x (I_H omega) = -m r_cm x a_H + M_gravity + M_damper + M_aero,
+
+(thesis eqs. 4.22-4.24, 4.27-4.30, 4.37-4.42) is projected on the two hinge axes, the lag axis
+-z_1 and the flap axis -y_2; the hinge reactions have no moment about them. With
+omega = (Omega - xi_dot) z_1 - beta_dot y_2 the angular acceleration is
+alpha = beta_dot (Omega - xi_dot) x_2 - beta_ddot y_2 - xi_ddot z_1, linear in the second
+derivatives, so each step solves a 2 x 2 system. Each external moment is its own function, and
+each can be switched off through the model's parameters.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .frames import air_in_hub, blade_axes, gravity_in_hub
+from .params import FlightCondition, RotorModel
+
+
+def _cross(a, b):
+    """Cross product of two 3-vectors (numpy.cross costs ten times more for one pair)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
+class BladeEquations:
+    """Right-hand side of the flap-lag equations for one model and flight condition.
+
+    Parameters
+    ----------
+    model : RotorModel
+    flight : FlightCondition
+    """
+
+    def __init__(self, model: RotorModel, flight: FlightCondition) -> None:
+        if not isinstance(model, RotorModel):
+            raise ValueError(f"model must be a RotorModel; got {type(model).__name__}")
+        if not isinstance(flight, FlightCondition):
+            raise ValueError(f"flight must be a FlightCondition; got {type(flight).__name__}")
+        self.model, self.flight = model, flight
+        b = model.blade
+        self.omega = flight.rotor_speed
+        self.e = b.hinge_offset
+        self.inertia = np.array([b.inertia_x, b.inertia_y, b.inertia_z])
+        self.g_hub = gravity_in_hub(model.gravity, flight.shaft_tilt)
+        self.air_hub = air_in_hub(flight.airspeed, flight.disc_incidence, model.inflow)
+        x = np.linspace(0.0, b.span, model.stations)
+        w = np.full(model.stations, x[1] - x[0])
+        w[0] = w[-1] = 0.5 * (x[1] - x[0])
+        self.stations, self.weights = x, w  # trapezoid (eq. 4.42)
+
+    # --- geometry and kinematics ---------------------------------------------------------------
+    def axes(self, t: float, y) -> dict[str, np.ndarray]:
+        return blade_axes(self.omega * t, y[0], y[1], self.flight.pitch)
+
+    def angular_velocity(self, ax, y) -> np.ndarray:
+        """omega_B (thesis eq. 4.9) in hub coordinates [rad/s]."""
+        return (self.omega - y[3]) * ax["z1"] - y[2] * ax["y2"]
+
+    def inertia_tensor(self, ax) -> np.ndarray:
+        """I_H (eq. 4.19) in hub coordinates [kg m^2]."""
+        r = ax["R4"]
+        return (r * self.inertia) @ r.T
+
+    # --- moments about the hinge, hub coordinates [N m] -----------------------------------------
+    def hinge_load_moment(self, ax) -> np.ndarray:
+        """-m r_cm x a_H with a_H = -Omega^2 e x_1 (eqs. 4.8, 4.22-4.23)."""
+        b = self.model.blade
+        a_h = -self.omega**2 * self.e * ax["x1"]
+        return -b.mass * _cross(b.centre_of_mass * ax["x4"], a_h)
+
+    def gravity_moment(self, ax) -> np.ndarray:
+        """r_cm x m g (eqs. 4.27-4.28)."""
+        b = self.model.blade
+        return _cross(b.centre_of_mass * ax["x4"], b.mass * self.g_hub)
+
+    def damper_moment(self, ax, y) -> np.ndarray:
+        """Smoothed Coulomb friction opposing the lag rate (eqs. 4.29-4.30), about -z_1."""
+        d = self.model.damper
+        if d is None:
+            return np.zeros(3)
+        q_xi = -d.sliding_torque * np.tanh(y[3] / d.lag_rate_scale)
+        return q_xi * (-ax["z1"])
+
+    def element_loads(self, t: float, y, ax=None):
+        """Blade-element velocities and forces at each station (eqs. 4.31-4.37).
+
+        The air velocity relative to the element at distance x from the hinge is
+        u(x) = U_air - Omega e y_1 - x (omega x x_4); its chordwise (y_4) and normal (z_4)
+        components are therefore linear in x, and the spanwise one is ignored (thesis 4.3.5.2).
+
+        Returns
+        -------
+        tuple of ndarray
+            ``ut`` (tangential speed, towards the trailing edge, > 0 in normal flow) [m/s], ``up``
+            (perpendicular speed, up through the chord) [m/s], ``aoa`` (angle of attack to the
+            chord, in (-pi/2, pi/2]) [rad], ``f_y`` and ``f_z`` (force per unit span along y_4 and
+            z_4) [N/m].
+        """
+        ax = self.axes(t, y) if ax is None else ax
+        m, b, f = self.model, self.model.blade, self.model.aerofoil
+        om = self.angular_velocity(ax, y)
+        u0 = self.air_hub - self.omega * self.e * ax["y1"]
+        du = -_cross(om, ax["x4"])
+        x = self.stations
+        uy = u0 @ ax["y4"] + x * (du @ ax["y4"])
+        uz = u0 @ ax["z4"] + x * (du @ ax["z4"])
+        speed = np.sqrt(uy * uy + uz * uz)
+        ut, up = -uy, uz
+        aoa = np.arctan2(up, ut)
+        aoa = np.where(aoa > np.pi / 2, aoa - np.pi, np.where(aoa < -np.pi / 2, aoa + np.pi, aoa))
+        cl = f.lift_slope * (aoa - f.zero_lift_angle)
+        q = 0.5 * m.air.density * b.chord * speed
+        if f.has_drag:
+            cd = f.drag_minimum + f.drag_factor * (cl - f.ideal_lift) ** 2
+            f_y = q * (cl * uz + cd * uy)
+            f_z = q * (cd * uz - cl * uy)
+        else:
+            f_y, f_z = q * cl * uz, -q * cl * uy
+        return ut, up, aoa, f_y, f_z
+
+    def aero_moment(self, t: float, y, ax) -> np.ndarray:
+        """Moment of the blade-element forces about the hinge, trapezoid over the span (eq. 4.42).
+
+        x x_4 cross (f_y y_4 + f_z z_4) = x (f_y z_4 - f_z y_4).
+        """
+        _, _, _, f_y, f_z = self.element_loads(t, y, ax)
+        wx = self.weights * self.stations
+        return (wx @ f_y) * ax["z4"] - (wx @ f_z) * ax["y4"]
+
+    def external_moment(self, t: float, y, ax) -> np.ndarray:
+        return self.hinge_load_moment(ax) + self.gravity_moment(ax) + self.damper_moment(ax, y) + self.aero_moment(t, y, ax)
+
+    # --- equations of motion -------------------------------------------------------------------
+    def accelerations(self, t: float, y) -> np.ndarray:
+        """[beta_ddot, xi_ddot] [rad/s^2]."""
+        ax = self.axes(t, y)
+        i_h = self.inertia_tensor(ax)
+        om = self.angular_velocity(ax, y)
+        alpha0 = y[2] * (self.omega - y[3]) * ax["x2"]
+        g = np.stack([-ax["y2"], -ax["z1"]])  # generalized axes (flap, lag)
+        residual = self.external_moment(t, y, ax) - i_h @ alpha0 - _cross(om, i_h @ om)
+        mass = g @ i_h @ g.T
+        rhs = g @ residual
+        det = mass[0, 0] * mass[1, 1] - mass[0, 1] * mass[1, 0]
+        return np.array([mass[1, 1] * rhs[0] - mass[0, 1] * rhs[1], mass[0, 0] * rhs[1] - mass[1, 0] * rhs[0]]) / det
+
+    def __call__(self, t: float, y) -> np.ndarray:
+        acc = self.accelerations(t, y)
+        return np.array([y[2], y[3], acc[0], acc[1]])
+
+    # --- energy bookkeeping (validation) -------------------------------------------------------
+    def jacobi_integral(self, t: float, y) -> float:
+        """T - Omega L_z - m g . r_cm: conserved when only inertia and gravity act [J].
+
+        T is the blade's kinetic energy and L_z its angular momentum about the shaft, both in the
+        non-rotating hub frame; for a body driven at constant Omega this combination (the Jacobi
+        integral) is the energy of the motion relative to the rotating hinge.
+        """
+        ax = self.axes(t, y)
+        b = self.model.blade
+        om = self.angular_velocity(ax, y)
+        i_h = self.inertia_tensor(ax)
+        r_h = self.e * ax["x1"]
+        v_h = self.omega * self.e * ax["y1"]
+        r_cm = b.centre_of_mass * ax["x4"]
+        kinetic = 0.5 * b.mass * v_h @ v_h + b.mass * v_h @ _cross(om, r_cm) + 0.5 * om @ i_h @ om
+        # angular momentum about the hub centre O: H_O = m r_H x v_H + m r_H x (om x r_cm) + m r_cm x v_H + I_H om
+        h_o = b.mass * (_cross(r_h, v_h) + _cross(r_h, _cross(om, r_cm)) + _cross(r_cm, v_h)) + i_h @ om
+        potential = -b.mass * self.g_hub @ (r_h + r_cm)
+        return float(kinetic - self.omega * h_o[2] + potential)
+
+    def damper_power(self, t: float, y) -> float:
+        """Power of the damper's moment on the lag motion, Q_xi xi_dot [W] (never positive)."""
+        ax = self.axes(t, y)
+        return float(self.damper_moment(ax, y) @ (-ax["z1"]) * y[3])

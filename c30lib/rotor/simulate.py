@@ -1,0 +1,102 @@
+"""Time integration of the blade equations (the thesis's method: 50 revolutions from rest)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from .eom import BladeEquations
+from .params import FlightCondition, RotorModel
+
+
+class SolverError(RuntimeError):
+    """The ODE solver failed: carries the time it reached and the solver's message."""
+
+    def __init__(self, time: float, message: str) -> None:
+        super().__init__(f"solve_ivp failed at t = {time:.6g} s: {message}")
+        self.time, self.solver_message = time, message
+
+
+@dataclass(frozen=True)
+class TimeHistory:
+    """A simulated time history.
+
+    Attributes
+    ----------
+    time : ndarray
+        [s]
+    azimuth : ndarray
+        psi = Omega t [rad] (downwind = 0, unwrapped).
+    state : ndarray
+        Shape (4, n): beta, xi [rad], beta_dot, xi_dot [rad/s].
+    revolutions : ndarray
+        psi / 2 pi [-].
+    """
+
+    time: np.ndarray
+    azimuth: np.ndarray
+    state: np.ndarray
+
+    @property
+    def revolutions(self) -> np.ndarray:
+        return self.azimuth / (2.0 * math.pi)
+
+    @property
+    def flap(self) -> np.ndarray:
+        return self.state[0]
+
+    @property
+    def lag(self) -> np.ndarray:
+        return self.state[1]
+
+
+def _check_revolutions(revolutions) -> float:
+    if isinstance(revolutions, bool) or not isinstance(revolutions, (int, float)) or not math.isfinite(revolutions) \
+            or revolutions <= 0:
+        raise ValueError(f"revolutions must be a finite number > 0; got {revolutions!r} rev")
+    return float(revolutions)
+
+
+def integrate(equations: BladeEquations, y0, t0: float, t1: float, *, points_per_revolution: int = 72,
+              rtol: float = 1e-8, atol: float = 1e-10, method: str = "DOP853") -> TimeHistory:
+    """Integrate ``equations`` from ``y0`` at ``t0`` to ``t1``, sampled ``points_per_revolution``."""
+    omega = equations.omega
+    n = max(2, int(round((t1 - t0) * omega / (2 * math.pi) * points_per_revolution)) + 1)
+    t_eval = np.linspace(t0, t1, n)
+    sol = solve_ivp(equations, (t0, t1), np.asarray(y0, dtype=float), method=method, t_eval=t_eval,
+                    rtol=rtol, atol=atol)
+    if sol.status != 0:
+        reached = float(sol.t[-1]) if len(sol.t) else t0
+        raise SolverError(reached, sol.message)
+    return TimeHistory(time=sol.t, azimuth=omega * sol.t, state=sol.y)
+
+
+def simulate(model: RotorModel, flight: FlightCondition, revolutions: float = 50, *,
+             initial_state=(0.0, 0.0, 0.0, 0.0), points_per_revolution: int = 72, rtol: float = 1e-8,
+             atol: float = 1e-10) -> TimeHistory:
+    """Time history of flap and lag from ``initial_state`` (default: at rest, as the thesis).
+
+    Parameters
+    ----------
+    model, flight
+        The rotor and its flight condition.
+    revolutions : float
+        Length of the simulation in rotor revolutions (> 0); the thesis runs 50.
+    initial_state : sequence of 4 floats
+        beta, xi [rad], beta_dot, xi_dot [rad/s] at t = 0 (psi = 0).
+
+    Raises
+    ------
+    SolverError
+        If ``solve_ivp`` fails; it carries the time reached and the solver's message.
+    """
+    rev = _check_revolutions(revolutions)
+    y0 = np.asarray(initial_state, dtype=float)
+    if y0.shape != (4,) or not np.all(np.isfinite(y0)):
+        raise ValueError(f"initial_state must be 4 finite numbers (rad, rad, rad/s, rad/s); got {initial_state!r}")
+    eq = BladeEquations(model, flight)
+    return integrate(eq, y0, 0.0, rev * 2 * math.pi / flight.rotor_speed, points_per_revolution=points_per_revolution,
+                     rtol=rtol, atol=atol)

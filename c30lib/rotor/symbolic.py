@@ -1,0 +1,176 @@
+"""Symbolic derivation of the blade equations with sympy (the step the thesis could not finish).
+
+The frames of :mod:`c30lib.rotor.frames` are built with ``sympy.physics.vector``; the angular
+velocity and acceleration of the blade, the hinge's acceleration and the element velocities follow
+by differentiation, and Euler's equation about the hinge (thesis eq. 4.24 with the moments of 4.43)
+is projected on the lag and flap axes. The result is an independent oracle for the hand-written
+right-hand side of :class:`c30lib.rotor.eom.BladeEquations`: the only shared piece is the
+trapezoid over the span stations, applied to the symbolic integrand.
+
+:func:`small_angle_equations` linearises the inertial part and recovers the forms of thesis
+eqs. 4.25-4.26.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+import sympy as sp
+from sympy.physics.mechanics import inertia
+from sympy.physics.vector import ReferenceFrame, dynamicsymbols
+
+from .eom import BladeEquations
+from .params import FlightCondition, RotorModel
+
+t = sp.Symbol("t")
+beta, xi = dynamicsymbols("beta xi")
+#: Parameters of the symbolic model.
+SYMBOLS = dict(zip(
+    ["Omega", "e", "m", "x_cm", "I_x", "I_y", "I_z", "theta", "g", "tau", "U", "alpha_d", "v_i", "rho", "c", "a",
+     "alpha_0", "C_d0", "k", "C_li", "T_s", "xi_0", "x"],
+    sp.symbols("Omega e m x_cm I_x I_y I_z theta g tau U alpha_d v_i rho c a alpha_0 C_d0 k C_li T_s xi_0 x",
+               real=True)))
+
+
+@dataclass(frozen=True)
+class Derivation:
+    """Result of :func:`derive`: frames, kinematics and the generalized equations."""
+
+    frames: dict
+    angular_velocity: object
+    angular_acceleration: object
+    hinge_acceleration: object
+    inertial: tuple  # (flap, lag): projections of I.alpha + w x I.w + m r_cm x a_H
+    gravity: tuple
+    damper: tuple
+    aero_integrand: tuple  # (flap, lag) moment per unit span at station x
+    states: tuple
+
+
+@lru_cache(maxsize=1)
+def derive() -> Derivation:
+    """Derive the generalized equations symbolically (a few seconds; cached)."""
+    s = SYMBOLS
+    N = ReferenceFrame("N")                       # hub: x aft, z up the shaft
+    A = N.orientnew("A", "Axis", [s["Omega"] * t, N.z])   # hinge frame, azimuth from downwind
+    B = A.orientnew("B", "Axis", [-xi, A.z])      # lag back
+    C = B.orientnew("C", "Axis", [-beta, B.y])    # flap up
+    D = C.orientnew("D", "Axis", [s["theta"], C.x])  # pitch, blade principal axes
+    w = D.ang_vel_in(N)
+    alpha = D.ang_acc_in(N)
+    r_h = s["e"] * A.x
+    a_h = r_h.dt(N).dt(N)
+    r_cm = s["x_cm"] * D.x
+    I_h = inertia(D, s["I_x"], s["I_y"], s["I_z"])
+    euler = (I_h & alpha) + (w ^ (I_h & w)) + s["m"] * (r_cm ^ a_h)
+    axes = (-C.y, -A.z)  # flap-up and lag-back rotation axes
+    g_vec = s["g"] * (sp.sin(s["tau"]) * N.x - sp.cos(s["tau"]) * N.z)
+    m_grav = r_cm ^ (s["m"] * g_vec)
+    xid = xi.diff(t)
+    m_damp = s["T_s"] * sp.tanh(xid / s["xi_0"]) * A.z
+    # blade element at distance x from the hinge
+    x = s["x"]
+    v_el = (r_h + x * D.x).dt(N)
+    u = s["U"] * sp.cos(s["alpha_d"]) * N.x + (s["U"] * sp.sin(s["alpha_d"]) - s["v_i"]) * N.z - v_el
+    uy, uz = u.dot(D.y), u.dot(D.z)
+    speed = sp.sqrt(uy**2 + uz**2)
+    aoa = sp.atan(uz / (-uy))
+    cl = s["a"] * (aoa - s["alpha_0"])
+    cd = s["C_d0"] + s["k"] * (cl - s["C_li"]) ** 2
+    q = sp.Rational(1, 2) * s["rho"] * s["c"] * speed
+    d_force = q * (cl * uz + cd * uy) * D.y + q * (cd * uz - cl * uy) * D.z
+    d_moment = (x * D.x) ^ d_force
+    return Derivation(
+        frames={"N": N, "A": A, "B": B, "C": C, "D": D}, angular_velocity=w, angular_acceleration=alpha,
+        hinge_acceleration=a_h,
+        inertial=tuple(euler.dot(ax) for ax in axes), gravity=tuple(m_grav.dot(ax) for ax in axes),
+        damper=tuple(m_damp.dot(ax) for ax in axes), aero_integrand=tuple(d_moment.dot(ax) for ax in axes),
+        states=(beta, xi, beta.diff(t), xid))
+
+
+def _state_symbols():
+    return sp.symbols("beta_s xi_s betad_s xid_s betadd_s xidd_s", real=True)
+
+
+def _to_states(expr):
+    b, x_, bd, xd, bdd, xdd = _state_symbols()
+    sub = {beta.diff(t, 2): bdd, xi.diff(t, 2): xdd, beta.diff(t): bd, xi.diff(t): xd}
+    return expr.subs(sub).subs({beta: b, xi: x_})
+
+
+@lru_cache(maxsize=1)
+def _numeric_functions():
+    d = derive()
+    b, x_, bd, xd, bdd, xdd = _state_symbols()
+    s = SYMBOLS
+    params = [s[k] for k in SYMBOLS if k != "x"]
+    inertial = [_to_states(e) for e in d.inertial]
+    # inertial = M q_ddot + h: split by linearity in the accelerations
+    mat, vec = sp.linear_eq_to_matrix([sp.expand(e) for e in inertial], [bdd, xdd])
+    h = -vec  # linear_eq_to_matrix writes M q_ddot = vec, so inertial = M q_ddot - vec
+    args = [t, b, x_, bd, xd, *params]
+    f_mass = sp.lambdify(args, mat, "numpy")
+    f_h = sp.lambdify(args, h, "numpy")
+    f_grav = sp.lambdify(args, sp.Matrix([_to_states(e) for e in d.gravity]), "numpy")
+    f_damp = sp.lambdify(args, sp.Matrix([_to_states(e) for e in d.damper]), "numpy")
+    f_aero = sp.lambdify([*args, s["x"]], [_to_states(e) for e in d.aero_integrand], "numpy")
+    return f_mass, f_h, f_grav, f_damp, f_aero
+
+
+def _parameter_values(model: RotorModel, flight: FlightCondition, include_drag: bool) -> list[float]:
+    b, f, dmp = model.blade, model.aerofoil, model.damper
+    vals = {"Omega": flight.rotor_speed, "e": b.hinge_offset, "m": b.mass, "x_cm": b.centre_of_mass,
+            "I_x": b.inertia_x, "I_y": b.inertia_y, "I_z": b.inertia_z, "theta": flight.pitch, "g": model.gravity,
+            "tau": flight.shaft_tilt, "U": flight.airspeed, "alpha_d": flight.disc_incidence, "v_i": model.inflow,
+            "rho": model.air.density, "c": b.chord, "a": f.lift_slope, "alpha_0": f.zero_lift_angle,
+            "C_d0": f.drag_minimum if include_drag else 0.0, "k": f.drag_factor if include_drag else 0.0,
+            "C_li": f.ideal_lift, "T_s": dmp.sliding_torque if dmp else 0.0,
+            "xi_0": dmp.lag_rate_scale if dmp else 1.0}
+    return [float(vals[k]) for k in SYMBOLS if k != "x"]
+
+
+def symbolic_rhs(model: RotorModel, flight: FlightCondition):
+    """The right-hand side built from :func:`derive`, with the same span stations as the model.
+
+    Returns a function ``f(t, y) -> dy/dt`` comparable with :class:`BladeEquations`.
+    """
+    f_mass, f_h, f_grav, f_damp, f_aero = _numeric_functions()
+    p = _parameter_values(model, flight, model.aerofoil.has_drag)
+    ref = BladeEquations(model, flight)  # only for its station positions and trapezoid weights
+    xs, ws = ref.stations, ref.weights
+
+    def rhs(time: float, y) -> np.ndarray:
+        args = [time, *y, *p]
+        mass = np.asarray(f_mass(*args), dtype=float)
+        h = np.asarray(f_h(*args), dtype=float).ravel()
+        grav = np.asarray(f_grav(*args), dtype=float).ravel()
+        damp = np.asarray(f_damp(*args), dtype=float).ravel()
+        flap_i, lag_i = f_aero(*args, xs)
+        aero = np.array([np.sum(ws * np.broadcast_to(flap_i, xs.shape)), np.sum(ws * np.broadcast_to(lag_i, xs.shape))])
+        acc = np.linalg.solve(mass, grav + damp + aero - h)
+        return np.array([y[2], y[3], acc[0], acc[1]])
+
+    return rhs
+
+
+def small_angle_equations(order: int = 2):
+    """The inertial equations for the thesis's rod blade (I_x = 0, I_y = I_z = I, theta = 0),
+    expanded to ``order`` in the small quantities beta, xi and their rates.
+
+    Returns (flap, lag) sympy expressions in ``beta_s, xi_s, betad_s, xid_s, betadd_s, xidd_s``:
+    the left-hand sides of I beta_ddot + ... = M_flap and I xi_ddot + ... = M_lag.
+    """
+    d = derive()
+    s = SYMBOLS
+    I = sp.Symbol("I", positive=True)
+    eps = sp.Symbol("epsilon")
+    b, x_, bd, xd, bdd, xdd = _state_symbols()
+    out = []
+    for e in d.inertial:
+        e = _to_states(e).subs({s["I_x"]: 0, s["I_y"]: I, s["I_z"]: I, s["theta"]: 0})
+        scaled = e.subs({b: eps * b, x_: eps * x_, bd: eps * bd, xd: eps * xd, bdd: eps * bdd, xdd: eps * xdd})
+        series = sp.series(scaled, eps, 0, order + 1).removeO().subs(eps, 1)
+        out.append(sp.expand(sp.simplify(series)))
+    return tuple(out)
