@@ -15,6 +15,8 @@ each can be switched off through the model's parameters.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .frames import air_in_hub, blade_axes, gravity_in_hub
@@ -51,6 +53,9 @@ class BladeEquations:
         w = np.full(model.stations, x[1] - x[0])
         w[0] = w[-1] = 0.5 * (x[1] - x[0])
         self.stations, self.weights = x, w  # trapezoid (eq. 4.42)
+        self._wx = w * x
+        self._ct, self._st = math.cos(flight.pitch), math.sin(flight.pitch)
+        self._half_rho_c = 0.5 * model.air.density * b.chord
 
     # --- geometry and kinematics ---------------------------------------------------------------
     def axes(self, t: float, y) -> dict[str, np.ndarray]:
@@ -101,26 +106,15 @@ class BladeEquations:
             z_4) [N/m].
         """
         ax = self.axes(t, y) if ax is None else ax
-        m, b, f = self.model, self.model.blade, self.model.aerofoil
         om = self.angular_velocity(ax, y)
         u0 = self.air_hub - self.omega * self.e * ax["y1"]
         du = -_cross(om, ax["x4"])
         x = self.stations
         uy = u0 @ ax["y4"] + x * (du @ ax["y4"])
         uz = u0 @ ax["z4"] + x * (du @ ax["z4"])
-        speed = np.sqrt(uy * uy + uz * uz)
-        ut, up = -uy, uz
-        aoa = np.arctan2(up, ut)
-        aoa = np.where(aoa > np.pi / 2, aoa - np.pi, np.where(aoa < -np.pi / 2, aoa + np.pi, aoa))
-        cl = f.lift_slope * (aoa - f.zero_lift_angle)
-        q = 0.5 * m.air.density * b.chord * speed
-        if f.has_drag:
-            cd = f.drag_minimum + f.drag_factor * (cl - f.ideal_lift) ** 2
-            f_y = q * (cl * uz + cd * uy)
-            f_z = q * (cd * uz - cl * uy)
-        else:
-            f_y, f_z = q * cl * uz, -q * cl * uy
-        return ut, up, aoa, f_y, f_z
+        f_y, f_z = self._section_forces(uy, uz)
+        aoa = np.arctan(uz / np.where(uy == 0.0, -1e-300, -uy))
+        return -uy, uz, aoa, f_y, f_z
 
     def aero_moment(self, t: float, y, ax) -> np.ndarray:
         """Moment of the blade-element forces about the hinge, trapezoid over the span (eq. 4.42).
@@ -136,17 +130,81 @@ class BladeEquations:
 
     # --- equations of motion -------------------------------------------------------------------
     def accelerations(self, t: float, y) -> np.ndarray:
-        """[beta_ddot, xi_ddot] [rad/s^2]."""
-        ax = self.axes(t, y)
-        i_h = self.inertia_tensor(ax)
-        om = self.angular_velocity(ax, y)
-        alpha0 = y[2] * (self.omega - y[3]) * ax["x2"]
-        g = np.stack([-ax["y2"], -ax["z1"]])  # generalized axes (flap, lag)
-        residual = self.external_moment(t, y, ax) - i_h @ alpha0 - _cross(om, i_h @ om)
-        mass = g @ i_h @ g.T
-        rhs = g @ residual
-        det = mass[0, 0] * mass[1, 1] - mass[0, 1] * mass[1, 0]
-        return np.array([mass[1, 1] * rhs[0] - mass[0, 1] * rhs[1], mass[0, 0] * rhs[1] - mass[1, 0] * rhs[0]]) / det
+        """[beta_ddot, xi_ddot] [rad/s^2].
+
+        The same equations as :meth:`external_moment` and friends, written in blade-frame (4)
+        components with scalar trigonometry: this is the hot path of every integration. The
+        sympy derivation (:mod:`.symbolic`) checks it to round-off.
+        """
+        beta, xi, bd, xd = y[0], y[1], y[2], y[3]
+        om_ = self.omega
+        psi = om_ * t
+        phi = psi - xi
+        cb, sb = math.cos(beta), math.sin(beta)
+        cx, sx = math.cos(xi), math.sin(xi)
+        cf, sf = math.cos(phi), math.sin(phi)
+        ct, st = self._ct, self._st
+        ix, iy, iz = self.inertia
+        b = self.model.blade
+        # unit vectors in frame-4 components: x2, y2, z (shaft), x1, y1, hub x
+        x2 = (cb, -st * sb, -ct * sb)
+        y2 = (0.0, ct, -st)
+        zz = (sb, st * cb, ct * cb)
+        x1 = (cx * x2[0] + sx * y2[0], cx * x2[1] + sx * y2[1], cx * x2[2] + sx * y2[2])
+        y1 = (-sx * x2[0] + cx * y2[0], -sx * x2[1] + cx * y2[1], -sx * x2[2] + cx * y2[2])
+        xh = (cf * x2[0] - sf * y2[0], cf * x2[1] - sf * y2[1], cf * x2[2] - sf * y2[2])
+        # angular velocity, its rate-independent acceleration, generalized axes
+        w_lag = om_ - xd
+        w = (w_lag * zz[0], w_lag * zz[1] - bd * y2[1], w_lag * zz[2] - bd * y2[2])
+        a0 = (bd * w_lag * x2[0], bd * w_lag * x2[1], bd * w_lag * x2[2])
+        g_f = (0.0, -ct, st)
+        g_l = (-zz[0], -zz[1], -zz[2])
+        # inertial residual: -(I a0 + w x I w), plus the hinge load -m r_cm x a_H = m x_cm Omega^2 e (x4 x x1)
+        iw = (ix * w[0], iy * w[1], iz * w[2])
+        mx = -(ix * a0[0] + w[1] * iw[2] - w[2] * iw[1])
+        my = -(iy * a0[1] + w[2] * iw[0] - w[0] * iw[2])
+        mz = -(iz * a0[2] + w[0] * iw[1] - w[1] * iw[0])
+        k_h = b.mass * b.centre_of_mass * om_ * om_ * self.e
+        my += -k_h * x1[2]
+        mz += k_h * x1[1]
+        # gravity: m x_cm (x4 x g), g = (g_x, 0, g_z) in hub coordinates
+        if self.model.gravity:
+            gx, gz = self.g_hub[0], self.g_hub[2]
+            g_y4 = gx * xh[1] + gz * zz[1]
+            g_z4 = gx * xh[2] + gz * zz[2]
+            my += -b.mass * b.centre_of_mass * g_z4
+            mz += b.mass * b.centre_of_mass * g_y4
+        # aerodynamics: element air velocity u(x) = u0 - x (w x x4); chordwise and normal parts
+        vx, vz = self.air_hub[0], self.air_hub[2]
+        u0y = vx * xh[1] + vz * zz[1] - om_ * self.e * y1[1]
+        u0z = vx * xh[2] + vz * zz[2] - om_ * self.e * y1[2]
+        f_y, f_z = self._section_forces(u0y - self.stations * w[2], u0z + self.stations * w[1])
+        wx = self._wx
+        my -= wx @ f_z
+        mz += wx @ f_y
+        # generalized forces and the 2 x 2 mass matrix
+        q_f = g_f[1] * my + g_f[2] * mz
+        q_l = g_l[0] * mx + g_l[1] * my + g_l[2] * mz
+        d = self.model.damper
+        if d is not None:
+            q_l += -d.sliding_torque * math.tanh(xd / d.lag_rate_scale)
+        m_ff = iy * g_f[1] ** 2 + iz * g_f[2] ** 2
+        m_fl = iy * g_f[1] * g_l[1] + iz * g_f[2] * g_l[2]
+        m_ll = ix * g_l[0] ** 2 + iy * g_l[1] ** 2 + iz * g_l[2] ** 2
+        det = m_ff * m_ll - m_fl * m_fl
+        return np.array([(m_ll * q_f - m_fl * q_l) / det, (m_ff * q_l - m_fl * q_f) / det])
+
+    def _section_forces(self, uy, uz):
+        """Force per unit span along y_4 and z_4 for chordwise and normal air speeds [N/m]."""
+        f = self.model.aerofoil
+        speed = np.sqrt(uy * uy + uz * uz)
+        aoa = np.arctan(uz / np.where(uy == 0.0, -1e-300, -uy))  # atan(U_P / U_T), in (-pi/2, pi/2)
+        cl = f.lift_slope * (aoa - f.zero_lift_angle)
+        q = self._half_rho_c * speed
+        if f.has_drag:
+            cd = f.drag_minimum + f.drag_factor * (cl - f.ideal_lift) ** 2
+            return q * (cl * uz + cd * uy), q * (cd * uz - cl * uy)
+        return q * cl * uz, -q * cl * uy
 
     def __call__(self, t: float, y) -> np.ndarray:
         acc = self.accelerations(t, y)

@@ -61,8 +61,13 @@ def _check_revolutions(revolutions) -> float:
 
 
 def integrate(equations: BladeEquations, y0, t0: float, t1: float, *, points_per_revolution: int = 72,
-              rtol: float = 1e-8, atol: float = 1e-10, method: str = "DOP853") -> TimeHistory:
-    """Integrate ``equations`` from ``y0`` at ``t0`` to ``t1``, sampled ``points_per_revolution``."""
+              rtol: float = 1e-8, atol: float = 1e-10, method: str = "LSODA") -> TimeHistory:
+    """Integrate ``equations`` from ``y0`` at ``t0`` to ``t1``, sampled ``points_per_revolution``.
+
+    LSODA by default: the smoothed friction of the damper makes the lag equation stiff while the
+    blade sticks (time constant I_z xi_dot_0 / M_s, about 8 ms for the C.30), and LSODA switches to
+    a stiff method there; at rtol = 1e-8 it is ten times cheaper than DOP853 for the same accuracy.
+    """
     omega = equations.omega
     n = max(2, int(round((t1 - t0) * omega / (2 * math.pi) * points_per_revolution)) + 1)
     t_eval = np.linspace(t0, t1, n)
@@ -76,7 +81,7 @@ def integrate(equations: BladeEquations, y0, t0: float, t1: float, *, points_per
 
 def simulate(model: RotorModel, flight: FlightCondition, revolutions: float = 50, *,
              initial_state=(0.0, 0.0, 0.0, 0.0), points_per_revolution: int = 72, rtol: float = 1e-8,
-             atol: float = 1e-10) -> TimeHistory:
+             atol: float = 1e-10, method: str = "LSODA") -> TimeHistory:
     """Time history of flap and lag from ``initial_state`` (default: at rest, as the thesis).
 
     Parameters
@@ -99,4 +104,4 @@ def simulate(model: RotorModel, flight: FlightCondition, revolutions: float = 50
         raise ValueError(f"initial_state must be 4 finite numbers (rad, rad, rad/s, rad/s); got {initial_state!r}")
     eq = BladeEquations(model, flight)
     return integrate(eq, y0, 0.0, rev * 2 * math.pi / flight.rotor_speed, points_per_revolution=points_per_revolution,
-                     rtol=rtol, atol=atol)
+                     rtol=rtol, atol=atol, method=method)

@@ -1,0 +1,184 @@
+"""The periodic steady revolution and its harmonics."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .eom import BladeEquations
+from .harmonics import first_harmonic_phase, fourier_coefficients
+from .params import FlightCondition, RotorModel
+from .simulate import integrate
+
+SAMPLES = 144  # per revolution, for the harmonics and the figures
+
+
+class NotConvergedError(RuntimeError):
+    """No periodic steady state was found within the allowed revolutions."""
+
+
+@dataclass(frozen=True)
+class SteadyState:
+    """The steady periodic revolution.
+
+    Attributes
+    ----------
+    azimuth : ndarray
+        psi over one revolution, [0, 2 pi) from downwind [rad].
+    state : ndarray
+        Shape (4, SAMPLES): beta, xi [rad], beta_dot, xi_dot [rad/s] at those azimuths.
+    flap_harmonics, lag_harmonics : dict
+        "a0", "a1", "b1", ... "b3" in the classical convention [rad] (see :mod:`.harmonics`).
+    phase : float
+        Azimuth of the lag's first-harmonic maximum minus the flap's, in (-pi, pi] [rad].
+    converged : bool
+        Whether the convergence criterion was met.
+    revolutions : int
+        Revolutions integrated to reach it (or the limit, if not converged).
+    residual : float
+        Largest change of beta or xi [rad] over the last revolution, at the same azimuth.
+    method : str
+        "time integration" or "shooting".
+    """
+
+    azimuth: np.ndarray
+    state: np.ndarray
+    flap_harmonics: dict
+    lag_harmonics: dict
+    phase: float
+    converged: bool
+    revolutions: int
+    residual: float
+    method: str
+    history: object = field(default=None, repr=False)
+
+    @property
+    def flap(self) -> np.ndarray:
+        return self.state[0]
+
+    @property
+    def lag(self) -> np.ndarray:
+        return self.state[1]
+
+
+def _result(eq: BladeEquations, y_start, t_start, converged, revolutions, residual, method, history=None) -> SteadyState:
+    period = 2 * math.pi / eq.omega
+    rev = integrate(eq, y_start, t_start, t_start + period, points_per_revolution=SAMPLES, rtol=1e-9, atol=1e-11)
+    state = rev.state[:, :SAMPLES]
+    fh, lh = fourier_coefficients(state[0]), fourier_coefficients(state[1])
+    phase = (first_harmonic_phase(lh) - first_harmonic_phase(fh) + math.pi) % (2 * math.pi) - math.pi
+    return SteadyState(azimuth=np.linspace(0.0, 2 * math.pi, SAMPLES, endpoint=False), state=state,
+                       flap_harmonics=fh, lag_harmonics=lh, phase=phase, converged=converged,
+                       revolutions=revolutions, residual=residual, method=method, history=history)
+
+
+def _check_settings(tolerance, max_revolutions):
+    if isinstance(tolerance, bool) or not (isinstance(tolerance, (int, float)) and math.isfinite(tolerance) and tolerance > 0):
+        raise ValueError(f"tolerance must be a finite number > 0; got {tolerance!r} rad")
+    if isinstance(max_revolutions, bool) or not isinstance(max_revolutions, int) or max_revolutions < 1:
+        raise ValueError(f"max_revolutions must be an integer >= 1; got {max_revolutions!r}")
+
+
+def _one_revolution(eq: BladeEquations, y, rtol: float) -> np.ndarray:
+    period = 2 * math.pi / eq.omega
+    return integrate(eq, y, 0.0, period, points_per_revolution=1, rtol=rtol, atol=rtol * 1e-2).state[:, -1]
+
+
+def _shoot(eq: BladeEquations, y, tolerance: float, max_iterations: int, rtol: float, jacobian=None):
+    """Newton's method on the one-revolution map, y = P(y).
+
+    The Jacobian of P is taken by finite differences once (or reused from ``jacobian``) and then
+    updated by Broyden's rank-one formula, so that each further iteration costs one revolution.
+    Returns (y, residual, revolutions integrated, converged, jacobian of P).
+    """
+    scale = np.array([1.0, 1.0, 1.0 / eq.omega, 1.0 / eq.omega])
+    revs = 0
+    p = _one_revolution(eq, y, rtol)
+    revs += 1
+    r = p - y
+    if jacobian is None:
+        jacobian = np.empty((4, 4))
+        for j in range(4):
+            h = 1e-6 / scale[j]
+            yj = y.copy()
+            yj[j] += h
+            jacobian[:, j] = (_one_revolution(eq, yj, rtol) - p) / h
+            revs += 1
+    jac = jacobian - np.eye(4)  # Jacobian of the residual r(y) = P(y) - y
+    residual = float(np.max(np.abs(r) * scale))
+    for _ in range(max_iterations):
+        if residual < tolerance:
+            return p, residual, revs, True, jac + np.eye(4)
+        step = np.linalg.solve(jac, -r)
+        big = np.max(np.abs(step[:2]))
+        if big > 0.2:  # a flap or lag step of more than 0.2 rad is no Newton step: shorten it
+            step *= 0.2 / big
+        y_new = y + step
+        p = _one_revolution(eq, y_new, rtol)
+        revs += 1
+        r_new = p - y_new
+        jac += np.outer(r_new - r - jac @ step, step) / (step @ step)  # Broyden update
+        y, r = y_new, r_new
+        residual = float(np.max(np.abs(r) * scale))
+    return p, residual, revs, residual < tolerance, jac + np.eye(4)
+
+
+def steady_state(model: RotorModel, flight: FlightCondition, *, tolerance: float = 1e-7,
+                 max_revolutions: int = 400, method: str = "shooting", initial_state=(0.0, 0.0, 0.0, 0.0),
+                 raise_if_not_converged: bool = False) -> SteadyState:
+    """The periodic steady revolution, its harmonics and the flap-lag phase.
+
+    Convergence criterion (both methods): over one revolution, from psi = 0 to psi = 2 pi, the
+    flap and lag angles change by less than ``tolerance`` [rad] and their rates by less than
+    ``tolerance * Omega`` [rad/s].
+
+    Parameters
+    ----------
+    method : {"shooting", "time integration"}
+        "time integration": the thesis's method, revolution after revolution from
+        ``initial_state`` until the criterion holds. "shooting" (default): five revolutions from
+        ``initial_state``, then Newton's method on the one-revolution map; if Newton does not
+        converge in 20 iterations, time integration takes over and the result says so.
+    tolerance : float
+        See above (> 0).
+    max_revolutions : int
+        Limit of revolutions integrated (>= 1). If reached, the result has ``converged=False``
+        (or NotConvergedError is raised with ``raise_if_not_converged``); a transient is never
+        returned as converged.
+    """
+    _check_settings(tolerance, max_revolutions)
+    if method not in ("shooting", "time integration"):
+        raise ValueError(f"method must be 'shooting' or 'time integration'; got {method!r}")
+    eq = BladeEquations(model, flight)
+    period = 2 * math.pi / eq.omega
+    y = np.asarray(initial_state, dtype=float)
+    if y.shape != (4,) or not np.all(np.isfinite(y)):
+        raise ValueError(f"initial_state must be 4 finite numbers (rad, rad, rad/s, rad/s); got {initial_state!r}")
+    scale = np.array([1.0, 1.0, 1.0 / eq.omega, 1.0 / eq.omega])
+    rtol = min(1e-8, tolerance * 1e-2)
+    done = 0
+    if method == "shooting":
+        for _ in range(min(5, max_revolutions)):
+            y = _one_revolution(eq, y, rtol)
+            done += 1
+        ys, residual, revs, ok, _ = _shoot(eq, y, tolerance, 20, rtol)
+        done += revs
+        if ok:
+            return _result(eq, ys, 0.0, True, done, residual, "shooting")
+        method_used = "time integration (shooting did not converge)"
+    else:
+        method_used = "time integration"
+    residual = math.inf
+    while done < max_revolutions:
+        y_new = _one_revolution(eq, y, rtol)
+        done += 1
+        residual = float(np.max(np.abs(y_new - y) * scale))
+        y = y_new
+        if residual < tolerance:
+            return _result(eq, y, 0.0, True, done, residual, method_used)
+    if raise_if_not_converged:
+        raise NotConvergedError(f"no steady state within {max_revolutions} revolutions: the state still changes by "
+                                f"{residual:.3g} rad per revolution (tolerance {tolerance:g} rad)")
+    return _result(eq, y, 0.0, False, done, residual, method_used)
