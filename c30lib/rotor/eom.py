@@ -175,13 +175,14 @@ class BladeEquations:
             my += -b.mass * b.centre_of_mass * g_z4
             mz += b.mass * b.centre_of_mass * g_y4
         # aerodynamics: element air velocity u(x) = u0 - x (w x x4); chordwise and normal parts
-        vx, vz = self.air_hub[0], self.air_hub[2]
-        u0y = vx * xh[1] + vz * zz[1] - om_ * self.e * y1[1]
-        u0z = vx * xh[2] + vz * zz[2] - om_ * self.e * y1[2]
-        f_y, f_z = self._section_forces(u0y - self.stations * w[2], u0z + self.stations * w[1])
-        wx = self._wx
-        my -= wx @ f_z
-        mz += wx @ f_y
+        if self._half_rho_c:
+            vx, vz = self.air_hub[0], self.air_hub[2]
+            u0y = vx * xh[1] + vz * zz[1] - om_ * self.e * y1[1]
+            u0z = vx * xh[2] + vz * zz[2] - om_ * self.e * y1[2]
+            f_y, f_z = self._section_forces(u0y - self.stations * w[2], u0z + self.stations * w[1])
+            wx = self._wx
+            my -= wx @ f_z
+            mz += wx @ f_y
         # generalized forces and the 2 x 2 mass matrix
         q_f = g_f[1] * my + g_f[2] * mz
         q_l = g_l[0] * mx + g_l[1] * my + g_l[2] * mz
@@ -189,6 +190,8 @@ class BladeEquations:
         if d is not None:
             q_l += -d.sliding_torque * math.tanh(xd / d.lag_rate_scale)
         m_ff = iy * g_f[1] ** 2 + iz * g_f[2] ** 2
+        if not self.model.lag_free:
+            return np.array([q_f / m_ff, 0.0])
         m_fl = iy * g_f[1] * g_l[1] + iz * g_f[2] * g_l[2]
         m_ll = ix * g_l[0] ** 2 + iy * g_l[1] ** 2 + iz * g_l[2] ** 2
         det = m_ff * m_ll - m_fl * m_fl

@@ -155,13 +155,13 @@ class Air:
     Parameters
     ----------
     density : float
-        rho [kg/m^3].
+        rho [kg/m^3], >= 0; 0 switches the aerodynamics off (in vacuo).
     """
 
     density: float
 
     def __post_init__(self) -> None:
-        require_positive("density", self.density, "kg/m^3")
+        require_non_negative("density", self.density, "kg/m^3")  # 0: in vacuo, no aerodynamic term
 
 
 def sea_level_air() -> Air:
@@ -293,10 +293,15 @@ class RotorModel:
         Acceleration of gravity [m/s^2]; 0 switches gravity off.
     stations : int
         Span stations of the blade-element trapezoid (eq. 4.42), >= 2; the thesis uses 100.
+    blade_count : int
+        Number of blades (the C.30: 3); enters the rotor's loads, not the blade's motion.
     inflow : float
         Uniform induced velocity through the disc, downward [m/s]. The thesis ignores the induced
         flow (section 4.6.3); :func:`thesis_model` keeps 0; the trimmed configuration of chapter 4
         sets it from momentum theory.
+    lag_free : bool
+        False locks the lag hinge (xi = 0), leaving the flap equation alone, as in the thesis's
+        eq. 4.25 and in classical flapping theory.
     """
 
     blade: Blade
@@ -304,8 +309,10 @@ class RotorModel:
     air: Air
     damper: LagDamper | None
     gravity: float
+    blade_count: int
     stations: int = 100
     inflow: float = 0.0
+    lag_free: bool = True
 
     def __post_init__(self) -> None:
         require_non_negative("gravity", self.gravity, "m/s^2")
@@ -313,6 +320,11 @@ class RotorModel:
         if isinstance(n, bool) or not isinstance(n, int) or n < 2:
             raise ValueError(f"stations must be an integer >= 2; got {n!r}")
         require_finite("inflow", self.inflow, "m/s")
+        nb = self.blade_count
+        if isinstance(nb, bool) or not isinstance(nb, int) or nb < 1:
+            raise ValueError(f"blade_count must be an integer >= 1; got {nb!r}")
+        if not isinstance(self.lag_free, bool):
+            raise ValueError(f"lag_free must be True or False; got {self.lag_free!r}")
         if self.damper is not None and not isinstance(self.damper, LagDamper):
             raise ValueError(f"damper must be a LagDamper or None; got {type(self.damper).__name__}")
 
@@ -326,4 +338,4 @@ class RotorModel:
 def thesis_model() -> RotorModel:
     """The model with the thesis's data: Table 3.1 blade, NACA 3316, sea level, 356.0 damper."""
     return RotorModel(blade=thesis_blade(), aerofoil=naca3316(), air=sea_level_air(), damper=thesis_lag_damper(),
-                      gravity=STANDARD_GRAVITY, stations=100, inflow=0.0)
+                      gravity=STANDARD_GRAVITY, blade_count=3, stations=100, inflow=0.0)

@@ -94,13 +94,14 @@ def _shoot(eq: BladeEquations, y, tolerance: float, max_iterations: int, rtol: f
     Returns (y, residual, revolutions integrated, converged, jacobian of P).
     """
     scale = np.array([1.0, 1.0, 1.0 / eq.omega, 1.0 / eq.omega])
+    active = [0, 1, 2, 3] if eq.model.lag_free else [0, 2]  # a locked lag hinge is no unknown
     revs = 0
     p = _one_revolution(eq, y, rtol)
     revs += 1
     r = p - y
     if jacobian is None:
-        jacobian = np.empty((4, 4))
-        for j in range(4):
+        jacobian = np.eye(4)
+        for j in active:
             h = 1e-6 / scale[j]
             yj = y.copy()
             yj[j] += h
@@ -111,7 +112,8 @@ def _shoot(eq: BladeEquations, y, tolerance: float, max_iterations: int, rtol: f
     for _ in range(max_iterations):
         if residual < tolerance:
             return p, residual, revs, True, jac + np.eye(4)
-        step = np.linalg.solve(jac, -r)
+        step = np.zeros(4)
+        step[active] = np.linalg.solve(jac[np.ix_(active, active)], -r[active])
         big = np.max(np.abs(step[:2]))
         if big > 0.2:  # a flap or lag step of more than 0.2 rad is no Newton step: shorten it
             step *= 0.2 / big

@@ -1,0 +1,141 @@
+"""Steady level autorotation: the rotor carries the aircraft with no torque on its shaft.
+
+Unknowns: the disc incidence alpha_d, the rotor speed Omega (unless held) and the induced
+velocity v_i; optionally the blade pitch theta in place of Omega. Equations:
+
+* the rotor's vertical force equals the weight (thesis: MTOM 854 kg, section 2.3.2.3);
+* the mean shaft torque is zero (autorotation);
+* Glauert's momentum theory for the uniform induced velocity,
+  v_i = T / (2 rho A V'),  V'^2 = (U cos alpha_d)^2 + (U sin alpha_d - v_i)^2.
+
+Level flight: the shaft leans aft of the vertical by alpha_d (flight_path_angle = 0). Each
+evaluation is a periodic steady revolution, warm-started from the previous one.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+from scipy.optimize import root
+
+from .._validate import require_positive
+from .eom import BladeEquations
+from .loads import RotorLoads, rotor_loads
+from .params import STANDARD_GRAVITY, FlightCondition, RotorModel
+from .steady import SteadyState, _result, _shoot, steady_state
+
+
+class TrimError(RuntimeError):
+    """The trim equations could not be solved."""
+
+
+@dataclass(frozen=True)
+class Trim:
+    """A trimmed autorotation.
+
+    Attributes
+    ----------
+    flight : FlightCondition
+        The solved condition (disc incidence, rotor speed, pitch).
+    model : RotorModel
+        The model with the solved induced velocity.
+    steady : SteadyState
+    loads : RotorLoads
+    tip_speed_ratio : float
+        mu = U cos(alpha_d) / (Omega R) (eq. 4.44).
+    inflow_ratio : float
+        (U sin(alpha_d) - v_i) / (Omega R), up through the disc.
+    residual : ndarray
+        Final residuals: vertical force - weight [N], shaft torque [N m], momentum [m/s].
+    """
+
+    flight: FlightCondition
+    model: RotorModel
+    steady: SteadyState
+    loads: RotorLoads
+    tip_speed_ratio: float
+    inflow_ratio: float
+    residual: np.ndarray
+
+
+def _momentum_inflow_residual(model: RotorModel, flight: FlightCondition, thrust: float) -> float:
+    r = model.blade.radius
+    area = math.pi * r * r
+    u, a, vi = flight.airspeed, flight.disc_incidence, model.inflow
+    v_res = math.hypot(u * math.cos(a), u * math.sin(a) - vi)
+    return vi - thrust / (2.0 * model.air.density * area * max(v_res, 1e-6))
+
+
+def trim_autorotation(model: RotorModel, airspeed: float, *, mass: float, pitch: float | None = None,
+                      rotor_speed: float | None = None, guess: tuple[float, float, float] | None = None,
+                      gravity: float = STANDARD_GRAVITY, tolerance: float = 1e-6) -> Trim:
+    """Solve steady level autorotation at ``airspeed``.
+
+    Parameters
+    ----------
+    model : RotorModel
+        Its ``inflow`` is replaced by the solved induced velocity.
+    airspeed : float
+        U > 0 [m/s].
+    mass : float
+        Aircraft mass carried by the rotor [kg].
+    pitch, rotor_speed : float or None
+        Give exactly one: the other is solved for (with pitch given, Omega is solved; with
+        Omega given, the pitch that lets it autorotate at that speed is solved).
+    guess : (disc_incidence [rad], Omega or pitch, v_i [m/s]), optional
+        Start of the iteration.
+    tolerance : float
+        On the residuals, relative to the weight and to weight x radius, and on v_i [m/s].
+    """
+    require_positive("airspeed", airspeed, "m/s")
+    require_positive("mass", mass, "kg")
+    if (pitch is None) == (rotor_speed is None):
+        raise ValueError("give exactly one of pitch [rad] and rotor_speed [rad/s]; the other is solved for")
+    weight = mass * gravity
+    r = model.blade.radius
+    state = {"y": None, "jac": None}
+
+    def build(x):
+        a, second, vi = x
+        if pitch is not None:
+            fl = FlightCondition(airspeed=airspeed, rotor_speed=max(second, 1.0), disc_incidence=a, pitch=pitch)
+        else:
+            fl = FlightCondition(airspeed=airspeed, rotor_speed=rotor_speed, disc_incidence=a, pitch=second)
+        return replace(model, inflow=vi), fl
+
+    def periodic(mod, fl) -> SteadyState:
+        eq = BladeEquations(mod, fl)
+        if state["y"] is not None:
+            y, res, revs, ok, jac = _shoot(eq, state["y"], 1e-8, 20, 1e-9, state["jac"])
+            if ok:
+                state["y"], state["jac"] = y, jac
+                return _result(eq, y, 0.0, True, revs, res, "shooting")
+        s = steady_state(mod, fl, tolerance=1e-8)
+        if not s.converged:
+            raise TrimError(f"no steady revolution at {fl}")
+        state["y"], state["jac"] = s.state[:, 0].copy(), None
+        return s
+
+    def equations(x):
+        mod, fl = build(x)
+        s = periodic(mod, fl)
+        loads = rotor_loads(mod, fl, s)
+        return np.array([(loads.vertical_force - weight) / weight,
+                         loads.shaft_torque / (weight * r),
+                         _momentum_inflow_residual(mod, fl, loads.thrust) / 10.0])
+
+    if guess is None:
+        guess = (math.radians(5.0), 22.0 if pitch is not None else 0.0, 5.0)
+    sol = root(equations, np.asarray(guess, dtype=float), method="hybr", options={"xtol": tolerance})
+    if not sol.success or np.max(np.abs(sol.fun)) > 100 * tolerance:
+        raise TrimError(f"trim did not converge at {airspeed} m/s: {sol.message} (residuals {sol.fun})")
+    mod, fl = build(sol.x)
+    s = periodic(mod, fl)
+    loads = rotor_loads(mod, fl, s)
+    mu = airspeed * math.cos(fl.disc_incidence) / (fl.rotor_speed * r)
+    lam = (airspeed * math.sin(fl.disc_incidence) - mod.inflow) / (fl.rotor_speed * r)
+    res = np.array([loads.vertical_force - weight, loads.shaft_torque,
+                    _momentum_inflow_residual(mod, fl, loads.thrust)])
+    return Trim(flight=fl, model=mod, steady=s, loads=loads, tip_speed_ratio=mu, inflow_ratio=lam, residual=res)
