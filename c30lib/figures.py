@@ -86,3 +86,63 @@ def budget_figure(totals: pd.Series) -> go.Figure:
                            text=[f"{v:,.2f} €" for v in parts.to_numpy()]))
     fig.update_layout(title="Budget by category", yaxis=dict(type="log", title="cost [EUR]"), height=400)
     return fig
+
+
+# --- chapter 4: the blade motion ---------------------------------------------------------------
+
+def revolution_figure(azimuth: np.ndarray, curves: dict[str, np.ndarray], title: str, y_title: str) -> go.Figure:
+    """Angles over one steady revolution (thesis Figs. 4.6, 4.9, 4.12, 4.14).
+
+    ``azimuth`` is in radians from downwind; the axis shows the thesis's azimuth (from the nose,
+    psi + 180 deg) in degrees. Curves are in radians and shown in degrees.
+    """
+    psi_thesis = np.degrees((np.asarray(azimuth) + np.pi) % (2 * np.pi))
+    order = np.argsort(psi_thesis)
+    fig = go.Figure()
+    for name, values in curves.items():
+        v = np.degrees(np.asarray(values))[order]
+        fig.add_scatter(x=np.append(psi_thesis[order], 360.0), y=np.append(v, v[0]), name=name, mode="lines")
+    fig.update_layout(title=title, xaxis=dict(title="azimuth ψ from the nose [deg] (thesis convention)",
+                                              tickvals=[0, 90, 180, 270, 360]),
+                      yaxis_title=y_title, height=430)
+    return fig
+
+
+def history_figure(histories: dict[str, tuple[np.ndarray, np.ndarray]], title: str, y_title: str) -> go.Figure:
+    """Angle against revolutions from rest (thesis Figs. C.2-C.17); values in radians."""
+    fig = go.Figure()
+    for name, (rev, values) in histories.items():
+        fig.add_scatter(x=np.asarray(rev), y=np.degrees(np.asarray(values)), name=name, mode="lines")
+    fig.update_layout(title=title, xaxis_title="revolutions", yaxis_title=y_title, height=430)
+    return fig
+
+
+def tip_path_figure(azimuth: np.ndarray, flap: np.ndarray, lag: np.ndarray, radius: float, hinge_offset: float,
+                    blade_count: int, title: str) -> go.Figure:
+    """3-D tip path and the blades at one instant (thesis Figs. 4.10, 4.11), flap exaggerated x5.
+
+    Hub axes: x downwind, y to the advancing side, z up the shaft.
+    """
+    span = radius - hinge_offset
+    exaggeration = 5.0
+
+    def tip(psi, b, x):
+        phi = psi - x
+        be = exaggeration * b
+        return (hinge_offset * np.cos(psi) + span * np.cos(be) * np.cos(phi),
+                hinge_offset * np.sin(psi) + span * np.cos(be) * np.sin(phi), span * np.sin(be))
+
+    xs, ys, zs = tip(np.append(azimuth, azimuth[0]), np.append(flap, flap[0]), np.append(lag, lag[0]))
+    fig = go.Figure(go.Scatter3d(x=xs, y=ys, z=zs, mode="lines", name="tip path", line=dict(width=5)))
+    n = len(azimuth)
+    for k in range(blade_count):
+        i = (k * n) // blade_count
+        tx, ty, tz = tip(azimuth[i], flap[i], lag[i])
+        hx, hy = hinge_offset * np.cos(azimuth[i]), hinge_offset * np.sin(azimuth[i])
+        fig.add_scatter3d(x=[0, hx, tx], y=[0, hy, ty], z=[0, 0, tz], mode="lines+markers", name=f"blade {k + 1}",
+                          line=dict(width=8), marker=dict(size=3))
+    fig.add_scatter3d(x=radius * np.cos(np.linspace(0, 2 * np.pi, 73)), y=radius * np.sin(np.linspace(0, 2 * np.pi, 73)),
+                      z=np.zeros(73), mode="lines", name="hub plane", line=dict(dash="dot", width=2, color="grey"))
+    fig.update_layout(title=title, height=520, scene=dict(xaxis_title="x, downwind [m]", yaxis_title="y, advancing [m]",
+                                                          zaxis_title="z [m] (flap x5)", aspectmode="data"))
+    return fig

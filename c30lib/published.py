@@ -13,7 +13,7 @@ from importlib import resources
 import numpy as np
 import pandas as pd
 
-_TABLES = ("table_2_1", "table_3_3", "table_3_4", "table_3_5", "table_b2_scaled", "budget")
+_TABLES = ("table_2_1", "table_3_3", "table_3_4", "table_3_5", "table_b2_scaled", "budget", "table_4_4", "quoted_4_6")
 
 
 def published(name: str) -> pd.DataFrame:
@@ -23,7 +23,7 @@ def published(name: str) -> pd.DataFrame:
     ----------
     name : str
         One of ``"table_2_1"``, ``"table_3_3"``, ``"table_3_4"``, ``"table_3_5"``,
-        ``"table_b2_scaled"``, ``"budget"``.
+        ``"table_b2_scaled"``, ``"budget"``, ``"table_4_4"``.
     """
     if name not in _TABLES:
         raise ValueError(f"name must be one of {_TABLES}; got {name!r}")

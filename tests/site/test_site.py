@@ -9,6 +9,7 @@ import pytest
 SITE = Path(__file__).resolve().parents[2] / "_build" / "html"
 #: Pages that must carry plotly figures, and how many.
 FIGURES = {"notebooks/ch2_state_of_the_art.html": 1, "notebooks/ch3_material_research.html": 3,
+           "notebooks/ch4_simulation_model.html": 8,
            "notebooks/ch6_planning_budget.html": 2}
 PAGES = ["book/intro.html", "book/notes_on_source.html", "book/references.html", *FIGURES]
 
@@ -75,3 +76,10 @@ def test_notes_page_numbers_were_computed():
     text = re.sub(r"<[^>]+>", "", _read("book/notes_on_source.html"))
     assert "reproduce in 22 of\n22 rows" in text or "reproduce in 22 of 22 rows" in text
     assert "277.0 N m" in text and "261.4 N m" in text
+
+
+def test_chapter_4_reports_validation_and_findings():
+    text = re.sub(r"<[^>]+>", "", _read("notebooks/ch4_simulation_model.html"))
+    m = re.search(r"largest relative difference over 20 random states: ([0-9.e+-]+)", text)
+    assert m and float(m.group(1)) < 1e-9
+    assert "In 8 of 8 rows the printed" in text.replace("\n", " ")
