@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import thesis
+from .._validate import require_non_negative, require_positive
 from ..published import published
 from ..units import deg_to_rad, rpm_to_rad_s
 from .params import FlightCondition, RotorModel
@@ -33,6 +34,9 @@ THESIS_INCIDENCE = deg_to_rad(30.0)
 
 def tip_speed_ratio(airspeed: float, rotor_speed: float, disc_incidence: float, radius: float) -> float:
     """mu = U cos(alpha) / (Omega R) (thesis eq. 4.44)."""
+    require_non_negative("airspeed", airspeed, "m/s")
+    require_positive("rotor_speed", rotor_speed, "rad/s")
+    require_positive("radius", radius, "m")
     return airspeed * math.cos(disc_incidence) / (rotor_speed * radius)
 
 

@@ -247,3 +247,21 @@ def test_solver_failure_raises_with_time(monkeypatch):
     monkeypatch.setattr(sim, "solve_ivp", lambda *a, **k: _Failed())
     with pytest.raises(SolverError, match=r"failed at t = 0.123 s: Required step size"):
         simulate(MODEL, FLIGHT, revolutions=1)
+
+
+def test_tip_speed_ratio_validation_and_value():
+    from c30lib.rotor.cases import tip_speed_ratio
+    assert tip_speed_ratio(43.2, 22.0, 0.0, 5.639) == pytest.approx(43.2 / (22.0 * 5.639))
+    with pytest.raises(ValueError, match=r"airspeed must be >= 0; got -3.0 m/s"):
+        tip_speed_ratio(-3.0, 22.0, 0.0, 5.639)
+    with pytest.raises(ValueError, match=r"rotor_speed must be > 0; got 0 rad/s"):
+        tip_speed_ratio(30.0, 0, 0.0, 5.639)
+
+
+def test_table_4_4_prints_sin_30_for_cos_30():
+    """Thesis Table 4.4 (mu to 3 decimals): every row is U sin 30 / (Omega R), none is eq. 4.44 at 30 deg."""
+    from c30lib.published import agrees
+    from c30lib.rotor.cases import tip_speed_ratio_check
+    t = tip_speed_ratio_check()
+    assert agrees(t["mu with sin 30 deg"], t["tip_speed_ratio"], 3).all()
+    assert not agrees(t["mu eq. 4.44, cos 30 deg"], t["tip_speed_ratio"], 3).any()
