@@ -8,6 +8,8 @@ Public API: :func:`thesis_model`, the parameter classes (:class:`RotorModel`, :c
 from .params import (Aerofoil, Air, Blade, FlightCondition, LagDamper, RotorModel, naca3316, sea_level_air,
                      thesis_blade, thesis_lag_damper, thesis_model)
 from .simulate import SolverError, TimeHistory, simulate
+from .steady import NotConvergedError, SteadyState, steady_state
 
 __all__ = ["Aerofoil", "Air", "Blade", "FlightCondition", "LagDamper", "RotorModel", "naca3316", "sea_level_air",
-           "thesis_blade", "thesis_lag_damper", "thesis_model", "SolverError", "TimeHistory", "simulate"]
+           "thesis_blade", "thesis_lag_damper", "thesis_model", "SolverError", "TimeHistory", "simulate",
+           "NotConvergedError", "SteadyState", "steady_state"]

@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 PKG = Path(__file__).resolve().parents[2] / "c30lib"
-PHYSICS = ["selection", "materials.py", "damper.py", "budget.py", "units.py", "thesis.py", "_validate.py",
+PHYSICS = ["selection", "rotor", "materials.py", "damper.py", "budget.py", "units.py", "thesis.py", "_validate.py",
            "published.py", "readings.py"]
 
 
@@ -31,6 +31,11 @@ def test_no_plotting_or_widgets_in_physics(module):
 def test_selection_knows_nothing_of_the_thesis():
     names = _imports(PKG / "selection")
     assert not {n for n in names if "materials" in n or "damper" in n or "rotor" in n}
+
+
+def test_rotor_does_not_import_selection():
+    names = _imports(PKG / "rotor")
+    assert not {n for n in names if "selection" in n or "materials" in n}
 
 
 def test_notebooks_committed_without_outputs():
