@@ -20,7 +20,25 @@ import math
 import numpy as np
 
 from .frames import air_in_hub, blade_axes, gravity_in_hub
+from .kernel import PARAMETERS, accelerations
 from .params import FlightCondition, RotorModel
+
+
+def parameter_vector(model: RotorModel, flight: FlightCondition) -> np.ndarray:
+    """The parameters of :func:`c30lib.rotor.kernel.accelerations` for one model and flight."""
+    b, f, d = model.blade, model.aerofoil, model.damper
+    g = gravity_in_hub(model.gravity, flight.shaft_tilt)
+    v = air_in_hub(flight.airspeed, flight.disc_incidence, model.inflow)
+    values = {
+        "omega": flight.rotor_speed, "e": b.hinge_offset, "mass": b.mass, "x_cm": b.centre_of_mass,
+        "ix": b.inertia_x, "iy": b.inertia_y, "iz": b.inertia_z, "cos_theta": math.cos(flight.pitch),
+        "sin_theta": math.sin(flight.pitch), "g_x": g[0], "g_z": g[2], "v_x": v[0], "v_z": v[2],
+        "half_rho_c": 0.5 * model.air.density * b.chord, "lift_slope": f.lift_slope, "alpha0": f.zero_lift_angle,
+        "cd0": f.drag_minimum, "k_drag": f.drag_factor, "cl_ideal": f.ideal_lift, "has_drag": float(f.has_drag),
+        "damper_torque": d.sliding_torque if d is not None else 0.0,
+        "damper_rate": d.lag_rate_scale if d is not None else 1.0, "lag_free": float(model.lag_free),
+    }
+    return np.array([values[k] for k in PARAMETERS], dtype=float)
 
 
 def _cross(a, b):
@@ -56,6 +74,7 @@ class BladeEquations:
         self._wx = w * x
         self._ct, self._st = math.cos(flight.pitch), math.sin(flight.pitch)
         self._half_rho_c = 0.5 * model.air.density * b.chord
+        self.params = parameter_vector(model, flight)
 
     # --- geometry and kinematics ---------------------------------------------------------------
     def axes(self, t: float, y) -> dict[str, np.ndarray]:
@@ -133,69 +152,10 @@ class BladeEquations:
         """[beta_ddot, xi_ddot] [rad/s^2].
 
         The same equations as :meth:`external_moment` and friends, written in blade-frame (4)
-        components with scalar trigonometry: this is the hot path of every integration. The
-        sympy derivation (:mod:`.symbolic`) checks it to round-off.
+        components and compiled (:func:`c30lib.rotor.kernel.accelerations`): the hot path of
+        every integration. The sympy derivation (:mod:`.symbolic`) checks it to round-off.
         """
-        beta, xi, bd, xd = y[0], y[1], y[2], y[3]
-        om_ = self.omega
-        psi = om_ * t
-        phi = psi - xi
-        cb, sb = math.cos(beta), math.sin(beta)
-        cx, sx = math.cos(xi), math.sin(xi)
-        cf, sf = math.cos(phi), math.sin(phi)
-        ct, st = self._ct, self._st
-        ix, iy, iz = self.inertia
-        b = self.model.blade
-        # unit vectors in frame-4 components: x2, y2, z (shaft), x1, y1, hub x
-        x2 = (cb, -st * sb, -ct * sb)
-        y2 = (0.0, ct, -st)
-        zz = (sb, st * cb, ct * cb)
-        x1 = (cx * x2[0] + sx * y2[0], cx * x2[1] + sx * y2[1], cx * x2[2] + sx * y2[2])
-        y1 = (-sx * x2[0] + cx * y2[0], -sx * x2[1] + cx * y2[1], -sx * x2[2] + cx * y2[2])
-        xh = (cf * x2[0] - sf * y2[0], cf * x2[1] - sf * y2[1], cf * x2[2] - sf * y2[2])
-        # angular velocity, its rate-independent acceleration, generalized axes
-        w_lag = om_ - xd
-        w = (w_lag * zz[0], w_lag * zz[1] - bd * y2[1], w_lag * zz[2] - bd * y2[2])
-        a0 = (bd * w_lag * x2[0], bd * w_lag * x2[1], bd * w_lag * x2[2])
-        g_f = (0.0, -ct, st)
-        g_l = (-zz[0], -zz[1], -zz[2])
-        # inertial residual: -(I a0 + w x I w), plus the hinge load -m r_cm x a_H = m x_cm Omega^2 e (x4 x x1)
-        iw = (ix * w[0], iy * w[1], iz * w[2])
-        mx = -(ix * a0[0] + w[1] * iw[2] - w[2] * iw[1])
-        my = -(iy * a0[1] + w[2] * iw[0] - w[0] * iw[2])
-        mz = -(iz * a0[2] + w[0] * iw[1] - w[1] * iw[0])
-        k_h = b.mass * b.centre_of_mass * om_ * om_ * self.e
-        my += -k_h * x1[2]
-        mz += k_h * x1[1]
-        # gravity: m x_cm (x4 x g), g = (g_x, 0, g_z) in hub coordinates
-        if self.model.gravity:
-            gx, gz = self.g_hub[0], self.g_hub[2]
-            g_y4 = gx * xh[1] + gz * zz[1]
-            g_z4 = gx * xh[2] + gz * zz[2]
-            my += -b.mass * b.centre_of_mass * g_z4
-            mz += b.mass * b.centre_of_mass * g_y4
-        # aerodynamics: element air velocity u(x) = u0 - x (w x x4); chordwise and normal parts
-        if self._half_rho_c:
-            vx, vz = self.air_hub[0], self.air_hub[2]
-            u0y = vx * xh[1] + vz * zz[1] - om_ * self.e * y1[1]
-            u0z = vx * xh[2] + vz * zz[2] - om_ * self.e * y1[2]
-            f_y, f_z = self._section_forces(u0y - self.stations * w[2], u0z + self.stations * w[1])
-            wx = self._wx
-            my -= wx @ f_z
-            mz += wx @ f_y
-        # generalized forces and the 2 x 2 mass matrix
-        q_f = g_f[1] * my + g_f[2] * mz
-        q_l = g_l[0] * mx + g_l[1] * my + g_l[2] * mz
-        d = self.model.damper
-        if d is not None:
-            q_l += -d.sliding_torque * math.tanh(xd / d.lag_rate_scale)
-        m_ff = iy * g_f[1] ** 2 + iz * g_f[2] ** 2
-        if not self.model.lag_free:
-            return np.array([q_f / m_ff, 0.0])
-        m_fl = iy * g_f[1] * g_l[1] + iz * g_f[2] * g_l[2]
-        m_ll = ix * g_l[0] ** 2 + iy * g_l[1] ** 2 + iz * g_l[2] ** 2
-        det = m_ff * m_ll - m_fl * m_fl
-        return np.array([(m_ll * q_f - m_fl * q_l) / det, (m_ff * q_l - m_fl * q_f) / det])
+        return np.array(accelerations(t, y[0], y[1], y[2], y[3], self.params, self.stations, self._wx))
 
     def _section_forces(self, uy, uz):
         """Force per unit span along y_4 and z_4 for chordwise and normal air speeds [N/m]."""

@@ -7,12 +7,18 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import kernel
 from .eom import BladeEquations
 from .harmonics import first_harmonic_phase, fourier_coefficients
 from .params import FlightCondition, RotorModel
 from .simulate import integrate
 
 SAMPLES = 144  # per revolution, for the harmonics and the figures
+#: RK4 steps per revolution of the shooting map. The blade-element lift jumps where an element's
+#: flow crosses its chord normal (inside the reverse-flow region), which caps RK4's accuracy at
+#: about 1e-6 rad per revolution for the C.30, a hundred times below the 1e-4 rad asked of the
+#: harmonics; the stiffest lag mode (the stuck damper, about 8 ms) needs no more than 360.
+STEPS = 720
 
 
 class NotConvergedError(RuntimeError):
@@ -64,9 +70,10 @@ class SteadyState:
 
 
 def _result(eq: BladeEquations, y_start, t_start, converged, revolutions, residual, method, history=None) -> SteadyState:
-    period = 2 * math.pi / eq.omega
-    rev = integrate(eq, y_start, t_start, t_start + period, points_per_revolution=SAMPLES, rtol=1e-9, atol=1e-11)
-    state = rev.state[:, :SAMPLES]
+    if t_start != 0.0:
+        raise ValueError("a steady revolution starts at psi = 0")
+    _, samples = kernel.revolution(np.asarray(y_start, dtype=float), eq.params, eq.stations, eq._wx, STEPS, SAMPLES)
+    state = samples.T.copy()
     fh, lh = fourier_coefficients(state[0]), fourier_coefficients(state[1])
     phase = (first_harmonic_phase(lh) - first_harmonic_phase(fh) + math.pi) % (2 * math.pi) - math.pi
     return SteadyState(azimuth=np.linspace(0.0, 2 * math.pi, SAMPLES, endpoint=False), state=state,
@@ -82,8 +89,14 @@ def _check_settings(tolerance, max_revolutions):
 
 
 def _one_revolution(eq: BladeEquations, y, rtol: float) -> np.ndarray:
+    """The one-revolution map P(y) by solve_ivp (the thesis's kind of integration)."""
     period = 2 * math.pi / eq.omega
     return integrate(eq, y, 0.0, period, points_per_revolution=1, rtol=rtol, atol=rtol * 1e-2).state[:, -1]
+
+
+def _fast_revolution(eq: BladeEquations, y, rtol=None) -> np.ndarray:
+    """The one-revolution map P(y) by compiled fixed-step RK4 (:data:`STEPS` steps)."""
+    return kernel.revolution(np.asarray(y, dtype=float), eq.params, eq.stations, eq._wx, STEPS, 1)[0]
 
 
 def _shoot(eq: BladeEquations, y, tolerance: float, max_iterations: int, rtol: float, jacobian=None):
@@ -96,7 +109,7 @@ def _shoot(eq: BladeEquations, y, tolerance: float, max_iterations: int, rtol: f
     scale = np.array([1.0, 1.0, 1.0 / eq.omega, 1.0 / eq.omega])
     active = [0, 1, 2, 3] if eq.model.lag_free else [0, 2]  # a locked lag hinge is no unknown
     revs = 0
-    p = _one_revolution(eq, y, rtol)
+    p = _fast_revolution(eq, y)
     revs += 1
     r = p - y
     if jacobian is None:
@@ -105,7 +118,7 @@ def _shoot(eq: BladeEquations, y, tolerance: float, max_iterations: int, rtol: f
             h = 1e-6 / scale[j]
             yj = y.copy()
             yj[j] += h
-            jacobian[:, j] = (_one_revolution(eq, yj, rtol) - p) / h
+            jacobian[:, j] = (_fast_revolution(eq, yj) - p) / h
             revs += 1
     jac = jacobian - np.eye(4)  # Jacobian of the residual r(y) = P(y) - y
     residual = float(np.max(np.abs(r) * scale))
@@ -118,7 +131,7 @@ def _shoot(eq: BladeEquations, y, tolerance: float, max_iterations: int, rtol: f
         if big > 0.2:  # a flap or lag step of more than 0.2 rad is no Newton step: shorten it
             step *= 0.2 / big
         y_new = y + step
-        p = _one_revolution(eq, y_new, rtol)
+        p = _fast_revolution(eq, y_new)
         revs += 1
         r_new = p - y_new
         jac += np.outer(r_new - r - jac @ step, step) / (step @ step)  # Broyden update
@@ -140,8 +153,9 @@ def steady_state(model: RotorModel, flight: FlightCondition, *, tolerance: float
     ----------
     method : {"shooting", "time integration"}
         "time integration": the thesis's method, revolution after revolution from
-        ``initial_state`` until the criterion holds. "shooting" (default): five revolutions from
-        ``initial_state``, then Newton's method on the one-revolution map; if Newton does not
+        ``initial_state`` with ``solve_ivp`` (LSODA) until the criterion holds. "shooting"
+        (default): five revolutions from ``initial_state``, then Newton's method (Broyden updates)
+        on the one-revolution map, integrated by compiled fixed-step RK4; if Newton does not
         converge in 20 iterations, time integration takes over and the result says so.
     tolerance : float
         See above (> 0).
@@ -163,7 +177,7 @@ def steady_state(model: RotorModel, flight: FlightCondition, *, tolerance: float
     done = 0
     if method == "shooting":
         for _ in range(min(5, max_revolutions)):
-            y = _one_revolution(eq, y, rtol)
+            y = _fast_revolution(eq, y)
             done += 1
         ys, residual, revs, ok, _ = _shoot(eq, y, tolerance, 20, rtol)
         done += revs
