@@ -4,7 +4,7 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: book test unit site-test clean
+.PHONY: book test bench clean
 
 $(STAMP): requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -23,6 +23,10 @@ test: $(STAMP)
 	rm -rf _build
 	$(PY) tools/build_book.py
 	$(PY) -m pytest tests/site
+
+## Performance benchmark: prints the measured ratios against the targets (not part of make test).
+bench: $(STAMP)
+	$(PY) benchmarks/bench.py
 
 clean:
 	rm -rf _build book/_extra

@@ -14,11 +14,12 @@ from .params import FlightCondition, RotorModel
 from .simulate import integrate
 
 SAMPLES = 144  # per revolution, for the harmonics and the figures
-#: RK4 steps per revolution of the shooting map. The blade-element lift jumps where an element's
-#: flow crosses its chord normal (inside the reverse-flow region), which caps RK4's accuracy at
-#: about 1e-6 rad per revolution for the C.30, a hundred times below the 1e-4 rad asked of the
-#: harmonics; the stiffest lag mode (the stuck damper, about 8 ms) needs no more than 360.
-STEPS = 720
+#: RK4 steps per revolution of the shooting map (a multiple of SAMPLES). The blade-element lift
+#: jumps where an element's flow crosses its chord normal (inside the reverse-flow region), which
+#: caps fixed-step RK4 at about 1e-6 rad per revolution for the C.30; 288 steps reach that cap
+#: (harmonics within 1e-6 rad of a tight time integration, a hundred times below the 1e-4 rad
+#: asked of them), and the stiffest lag mode (the stuck damper, under 10 ms) needs fewer.
+STEPS = 288
 
 
 class NotConvergedError(RuntimeError):
@@ -59,6 +60,7 @@ class SteadyState:
     residual: float
     method: str
     history: object = field(default=None, repr=False)
+    jacobian: object = field(default=None, repr=False)  # of the one-revolution map, for warm starts
 
     @property
     def flap(self) -> np.ndarray:
@@ -69,16 +71,19 @@ class SteadyState:
         return self.state[1]
 
 
-def _result(eq: BladeEquations, y_start, t_start, converged, revolutions, residual, method, history=None) -> SteadyState:
+def _result(eq: BladeEquations, y_start, t_start, converged, revolutions, residual, method, history=None,
+            jacobian=None, steps: int = STEPS, samples=None) -> SteadyState:
     if t_start != 0.0:
         raise ValueError("a steady revolution starts at psi = 0")
-    _, samples = kernel.revolution(np.asarray(y_start, dtype=float), eq.params, eq.stations, eq._wx, STEPS, SAMPLES)
+    if samples is None:
+        _, samples = kernel.revolution(np.asarray(y_start, dtype=float), eq.params, eq.stations, eq._wx, steps, SAMPLES)
     state = samples.T.copy()
     fh, lh = fourier_coefficients(state[0]), fourier_coefficients(state[1])
     phase = (first_harmonic_phase(lh) - first_harmonic_phase(fh) + math.pi) % (2 * math.pi) - math.pi
     return SteadyState(azimuth=np.linspace(0.0, 2 * math.pi, SAMPLES, endpoint=False), state=state,
                        flap_harmonics=fh, lag_harmonics=lh, phase=phase, converged=converged,
-                       revolutions=revolutions, residual=residual, method=method, history=history)
+                       revolutions=revolutions, residual=residual, method=method, history=history,
+                       jacobian=jacobian)
 
 
 def _check_settings(tolerance, max_revolutions):
@@ -94,54 +99,61 @@ def _one_revolution(eq: BladeEquations, y, rtol: float) -> np.ndarray:
     return integrate(eq, y, 0.0, period, points_per_revolution=1, rtol=rtol, atol=rtol * 1e-2).state[:, -1]
 
 
-def _fast_revolution(eq: BladeEquations, y, rtol=None) -> np.ndarray:
-    """The one-revolution map P(y) by compiled fixed-step RK4 (:data:`STEPS` steps)."""
-    return kernel.revolution(np.asarray(y, dtype=float), eq.params, eq.stations, eq._wx, STEPS, 1)[0]
+def _fast_revolution(eq: BladeEquations, y, steps: int = STEPS) -> np.ndarray:
+    """The one-revolution map P(y) by compiled fixed-step RK4 (``steps`` steps)."""
+    return kernel.revolution(np.asarray(y, dtype=float), eq.params, eq.stations, eq._wx, steps, 1)[0]
 
 
-def _shoot(eq: BladeEquations, y, tolerance: float, max_iterations: int, rtol: float, jacobian=None):
+def _shoot(eq: BladeEquations, y, tolerance: float, max_iterations: int, jacobian=None, steps: int = STEPS):
     """Newton's method on the one-revolution map, y = P(y).
 
-    The Jacobian of P is taken by finite differences once (or reused from ``jacobian``) and then
-    updated by Broyden's rank-one formula, so that each further iteration costs one revolution.
-    Returns (y, residual, revolutions integrated, converged, jacobian of P).
+    The Jacobian of P is taken once by finite differences on a half-resolution map (or reused
+    from ``jacobian``) and then updated by Broyden's rank-one formula, so that each iteration
+    costs one revolution; that revolution is sampled on the way, so the converged orbit needs no
+    further integration.
+
+    Returns (y, residual, revolutions integrated, converged, Jacobian of P, samples), where
+    ``samples`` (SAMPLES x 4) is the revolution from y.
     """
     scale = np.array([1.0, 1.0, 1.0 / eq.omega, 1.0 / eq.omega])
     active = [0, 1, 2, 3] if eq.model.lag_free else [0, 2]  # a locked lag hinge is no unknown
-    revs = 0
-    p = _fast_revolution(eq, y)
-    revs += 1
+    args = (eq.params, eq.stations, eq._wx)
+    p, samples = kernel.revolution(np.asarray(y, dtype=float), *args, steps, SAMPLES)
+    revs = 1.0
     r = p - y
     if jacobian is None:
+        coarse = max(SAMPLES, steps // 2)
+        base = kernel.revolution(np.asarray(y, dtype=float), *args, coarse, 1)[0]
         jacobian = np.eye(4)
         for j in active:
             h = 1e-6 / scale[j]
-            yj = y.copy()
+            yj = np.array(y, dtype=float)
             yj[j] += h
-            jacobian[:, j] = (_fast_revolution(eq, yj) - p) / h
-            revs += 1
+            jacobian[:, j] = (kernel.revolution(yj, *args, coarse, 1)[0] - base) / h
+        revs += (len(active) + 1) * coarse / steps
     jac = jacobian - np.eye(4)  # Jacobian of the residual r(y) = P(y) - y
     residual = float(np.max(np.abs(r) * scale))
     for _ in range(max_iterations):
         if residual < tolerance:
-            return p, residual, revs, True, jac + np.eye(4)
+            return y, residual, revs, True, jac + np.eye(4), samples
         step = np.zeros(4)
         step[active] = np.linalg.solve(jac[np.ix_(active, active)], -r[active])
         big = np.max(np.abs(step[:2]))
         if big > 0.2:  # a flap or lag step of more than 0.2 rad is no Newton step: shorten it
             step *= 0.2 / big
         y_new = y + step
-        p = _fast_revolution(eq, y_new)
+        p, samples = kernel.revolution(y_new, *args, steps, SAMPLES)
         revs += 1
         r_new = p - y_new
         jac += np.outer(r_new - r - jac @ step, step) / (step @ step)  # Broyden update
         y, r = y_new, r_new
         residual = float(np.max(np.abs(r) * scale))
-    return p, residual, revs, residual < tolerance, jac + np.eye(4)
+    return y, residual, revs, residual < tolerance, jac + np.eye(4), samples
 
 
 def steady_state(model: RotorModel, flight: FlightCondition, *, tolerance: float = 1e-7,
                  max_revolutions: int = 400, method: str = "shooting", initial_state=(0.0, 0.0, 0.0, 0.0),
+                 warm_start: SteadyState | None = None, steps: int = STEPS,
                  raise_if_not_converged: bool = False) -> SteadyState:
     """The periodic steady revolution, its harmonics and the flap-lag phase.
 
@@ -154,7 +166,7 @@ def steady_state(model: RotorModel, flight: FlightCondition, *, tolerance: float
     method : {"shooting", "time integration"}
         "time integration": the thesis's method, revolution after revolution from
         ``initial_state`` with ``solve_ivp`` (LSODA) until the criterion holds. "shooting"
-        (default): five revolutions from ``initial_state``, then Newton's method (Broyden updates)
+        (default): two revolutions from ``initial_state``, then Newton's method (Broyden updates)
         on the one-revolution map, integrated by compiled fixed-step RK4; if Newton does not
         converge in 20 iterations, time integration takes over and the result says so.
     tolerance : float
@@ -163,8 +175,15 @@ def steady_state(model: RotorModel, flight: FlightCondition, *, tolerance: float
         Limit of revolutions integrated (>= 1). If reached, the result has ``converged=False``
         (or NotConvergedError is raised with ``raise_if_not_converged``); a transient is never
         returned as converged.
+    warm_start : SteadyState, optional
+        A solution at a nearby condition (a slider's previous position): shooting starts from its
+        state and its Jacobian, with no revolutions from rest.
+    steps : int
+        RK4 steps per revolution of the shooting map, a multiple of 144 (default :data:`STEPS`).
     """
     _check_settings(tolerance, max_revolutions)
+    if isinstance(steps, bool) or not isinstance(steps, int) or steps < SAMPLES or steps % SAMPLES:
+        raise ValueError(f"steps must be a multiple of {SAMPLES}; got {steps!r}")
     if method not in ("shooting", "time integration"):
         raise ValueError(f"method must be 'shooting' or 'time integration'; got {method!r}")
     eq = BladeEquations(model, flight)
@@ -176,13 +195,17 @@ def steady_state(model: RotorModel, flight: FlightCondition, *, tolerance: float
     rtol = min(1e-8, tolerance * 1e-2)
     done = 0
     if method == "shooting":
-        for _ in range(min(5, max_revolutions)):
-            y = _fast_revolution(eq, y)
-            done += 1
-        ys, residual, revs, ok, _ = _shoot(eq, y, tolerance, 20, rtol)
-        done += revs
+        jac0 = None
+        if warm_start is not None:
+            y, jac0 = np.asarray(warm_start.state[:, 0], dtype=float), warm_start.jacobian
+        else:
+            for _ in range(min(2, max_revolutions)):
+                y = _fast_revolution(eq, y, steps)
+                done += 1
+        ys, residual, revs, ok, jac, samples = _shoot(eq, y, tolerance, 20, jac0, steps)
+        done += int(math.ceil(revs))
         if ok:
-            return _result(eq, ys, 0.0, True, done, residual, "shooting")
+            return _result(eq, ys, 0.0, True, done, residual, "shooting", jacobian=jac, steps=steps, samples=samples)
         method_used = "time integration (shooting did not converge)"
     else:
         method_used = "time integration"

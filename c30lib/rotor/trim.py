@@ -108,10 +108,10 @@ def trim_autorotation(model: RotorModel, airspeed: float, *, mass: float, pitch:
     def periodic(mod, fl) -> SteadyState:
         eq = BladeEquations(mod, fl)
         if state["y"] is not None:
-            y, res, revs, ok, jac = _shoot(eq, state["y"], 1e-8, 20, 1e-9, state["jac"])
+            y, res, revs, ok, jac, samples = _shoot(eq, state["y"], 1e-8, 20, state["jac"])
             if ok:
                 state["y"], state["jac"] = y, jac
-                return _result(eq, y, 0.0, True, revs, res, "shooting")
+                return _result(eq, y, 0.0, True, int(math.ceil(revs)), res, "shooting", samples=samples)
         s = steady_state(mod, fl, tolerance=1e-8)
         if not s.converged:
             raise TrimError(f"no steady revolution at {fl}")
