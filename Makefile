@@ -4,7 +4,7 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: book test bench clean
+.PHONY: book test bench browser-check clean
 
 $(STAMP): requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -17,12 +17,19 @@ $(STAMP): requirements.txt pyproject.toml
 book: $(STAMP)
 	$(PY) tools/build_book.py
 
-## Unit tests, then a cold build of the whole book, then checks on the built HTML.
-test: $(STAMP)
+## Unit tests, then a cold build of the whole book, then checks on the built HTML and in a browser.
+## The browser test needs Debian's Chromium (apt-get install -y chromium); C30_SKIP_BROWSER=1 skips it.
+test: $(STAMP) browser-check
 	$(PY) -m pytest tests/unit
 	rm -rf _build
 	$(PY) tools/build_book.py
-	$(PY) -m pytest tests/site
+	$(PY) -m pytest tests/site tests/browser
+
+browser-check:
+	@if [ "$$C30_SKIP_BROWSER" != "1" ] && [ ! -x /usr/bin/chromium ]; then \
+	  echo "make test runs a browser test and needs Chromium at /usr/bin/chromium:"; \
+	  echo "  sudo apt-get update && sudo apt-get install -y chromium"; \
+	  echo "or skip that test explicitly with: C30_SKIP_BROWSER=1 make test"; exit 1; fi
 
 ## Performance benchmark: prints the measured ratios against the targets (not part of make test).
 bench: $(STAMP)

@@ -32,12 +32,19 @@ def in_book_build() -> bool:
     return os.environ.get("C30_BOOK_BUILD") == "1"
 
 
-def show(fig: go.Figure):
-    """Return ``fig`` in the form that displays where the notebook runs."""
+def show(fig: go.Figure, post_script: str | None = None):
+    """Return ``fig`` in the form that displays where the notebook runs.
+
+    ``post_script`` (JavaScript run after the figure is drawn; ``{plot_id}`` names its div) is for
+    figures whose sliders select frames; in Jupyter such a figure is returned as HTML with plotly.js
+    inlined, so that its script runs there too.
+    """
     if not isinstance(fig, go.Figure):
         raise ValueError(f"fig must be a plotly.graph_objects.Figure; got {type(fig).__name__}")
     if not in_book_build():
-        return fig
+        if post_script is None:
+            return fig
+        return _HTML(pio.to_html(fig, include_plotlyjs=True, full_html=False, auto_play=False, post_script=post_script))
     html = pio.to_html(fig, include_plotlyjs=False, include_mathjax=False, full_html=False,
-                       auto_play=False, config={"responsive": True})
+                       auto_play=False, config={"responsive": True}, post_script=post_script)
     return _HTML(f'<script src="{PLOTLY_JS}"></script>\n{html}')

@@ -146,3 +146,100 @@ def tip_path_figure(azimuth: np.ndarray, flap: np.ndarray, lag: np.ndarray, radi
     fig.update_layout(title=title, height=520, scene=dict(xaxis_title="x, downwind [m]", yaxis_title="y, advancing [m]",
                                                           zaxis_title="z [m] (flap x5)", aspectmode="data"))
     return fig
+
+
+# --- the site's sliders ----------------------------------------------------------------------
+
+SLIDER_SCRIPT = """
+var gd = document.getElementById('{plot_id}');
+var chosen = {mu: %(i0)d, friction: %(j0)d};
+gd.on('plotly_sliderchange', function (ev) {
+  var k = (ev.step && ev.step._index !== undefined) ? ev.step._index : ev.slider.active;
+  chosen[ev.slider.name] = k;
+  Plotly.animate(gd, [chosen.mu + '_' + chosen.friction],
+                 {mode: 'immediate', frame: {duration: 0, redraw: true}, transition: {duration: 0}});
+});
+"""
+
+
+def _readout(data, i: int, j: int) -> str:
+    mu_f = data.friction_coefficients[j]
+    margin = data.compressive_strength / data.restoring_stress[j]
+    return (f"μ = {data.tip_speed_ratios[i]:.3f}: {data.airspeed[i]:.1f} m/s ({data.airspeed[i] / 0.44704:.1f} mph), "
+            f"{data.rotor_speed[i] * 30 / np.pi:.0f} rpm, incidence {np.degrees(data.disc_incidence[i]):.1f}°"
+            f"<br>pads μ = {mu_f:.2f} ({data.material}, set at μ = {data.nominal_friction:.2f}): sliding torque "
+            f"{data.sliding_torque[j]:.0f} N m; damper takes {data.damper_energy[i, j]:.1f} J per revolution"
+            f"<br>Table 3.5 as set: F = {data.force_as_set / 1e3:.2f} kN, S = {data.stress_as_set / 1e3:.0f} kPa; "
+            f"to restore {data.calibration_torque:.0f} N m: F = {data.restoring_force[j] / 1e3:.2f} kN, "
+            f"S = {data.restoring_stress[j] / 1e3:.0f} kPa, S_m/S = {margin:.0f}")
+
+
+def slider_figure(data, i0: int | None = None, j0: int | None = None):
+    """Flap, lag and damper torque over a revolution with sliders for tip-speed ratio and friction.
+
+    Returns (figure, post_script): the script makes the two sliders select the frame of both
+    values; pass both to :func:`c30lib.display.show`. Raises ValueError if the frames or the
+    slider steps do not cover the grid exactly.
+    """
+    from plotly.subplots import make_subplots
+
+    n, m = data.tip_speed_ratios.size, data.friction_coefficients.size
+    i0 = n // 2 if i0 is None else i0
+    j0 = int(np.argmin(np.abs(data.friction_coefficients - data.nominal_friction))) if j0 is None else j0
+    psi = np.degrees((data.azimuth + np.pi) % (2 * np.pi))
+    order = np.argsort(psi)
+    x = np.append(psi[order], 360.0)
+
+    def curve(a):
+        v = np.asarray(a)[order]
+        return np.append(v, v[0])
+
+    def traces(i, j):
+        return [curve(np.degrees(data.flap[i, j])), curve(np.degrees(data.lag[i, j])), curve(data.damper_torque[i, j])]
+
+    fig = make_subplots(rows=3, cols=1, shared_xaxes=True, vertical_spacing=0.06,
+                        subplot_titles=("flap β [deg]", "lag ξ [deg] (> 0 lagging back)", "damper torque on the blade [N m]"))
+    for row, (name, y) in enumerate(zip(("flap", "lag", "damper torque"), traces(i0, j0)), start=1):
+        fig.add_scatter(x=x, y=y, name=name, mode="lines", row=row, col=1)
+    annotation = dict(xref="paper", yref="paper", x=0.0, y=1.16, showarrow=False, align="left", xanchor="left",
+                      font=dict(size=12))
+    frames = []
+    for i in range(n):
+        for j in range(m):
+            frames.append(dict(name=f"{i}_{j}", data=[dict(type="scatter", y=y) for y in traces(i, j)],
+                               traces=[0, 1, 2],
+                               layout=dict(annotations=list(fig.layout.annotations[:3]) + [dict(annotation, text=_readout(data, i, j))])))
+    fig.frames = frames
+    fig.update_layout(annotations=list(fig.layout.annotations) + [dict(annotation, text=_readout(data, i0, j0))])
+    sliders = [
+        dict(name="mu", active=i0, currentvalue=dict(prefix="tip-speed ratio μ = "), pad=dict(t=50), y=-0.05, len=1.0,
+             steps=[dict(label=f"{v:.3f}", method="skip", args=[None], value=str(k)) for k, v in enumerate(data.tip_speed_ratios)]),
+        dict(name="friction", active=j0, currentvalue=dict(prefix="pad friction coefficient in flight = "),
+             pad=dict(t=50), y=-0.22, len=1.0,
+             steps=[dict(label=f"{v:.2f}", method="skip", args=[None], value=str(k))
+                    for k, v in enumerate(data.friction_coefficients)]),
+    ]
+    fig.update_layout(sliders=sliders, height=900, margin=dict(t=150, b=230), showlegend=False,
+                      xaxis3=dict(title="azimuth ψ from the nose [deg]", tickvals=[0, 90, 180, 270, 360]))
+    # fixed ranges: animating frames does not rescale the axes
+    for row, values in enumerate((np.degrees(data.flap), np.degrees(data.lag), data.damper_torque), start=1):
+        lo, hi = float(np.min(values)), float(np.max(values))
+        pad = 0.05 * (hi - lo) or 1.0
+        fig.update_yaxes(range=[lo - pad, hi + pad], row=row, col=1)
+    _check_slider_figure(fig, n, m)
+    return fig, SLIDER_SCRIPT % {"i0": i0, "j0": j0}
+
+
+def _check_slider_figure(fig, n: int, m: int) -> None:
+    names = [f.name for f in fig.frames]
+    expected = {f"{i}_{j}" for i in range(n) for j in range(m)}
+    if set(names) != expected or len(names) != len(expected):
+        missing = sorted(expected - set(names))[:5]
+        raise ValueError(f"slider frames do not match the grid: {len(names)} frames for {n} x {m} positions; "
+                         f"missing e.g. {missing}")
+    steps = [len(s.steps) for s in fig.layout.sliders]
+    if steps != [n, m]:
+        raise ValueError(f"slider steps {steps} do not match the grid {[n, m]}")
+    for f in fig.frames:
+        if len(f.data) != 3 or any(len(t.y) != len(fig.data[k].x) for k, t in enumerate(f.data)):
+            raise ValueError(f"frame {f.name} does not carry the three curves of the figure")

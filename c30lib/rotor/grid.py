@@ -174,8 +174,9 @@ def steady_state_grid(model: RotorModel, flights, friction_coefficients, *, tole
                       phase=phase.reshape(n, m), converged=converged.reshape(n, m), method=methods.reshape(n, m))
 
 
-#: The slider grid's friction coefficients: 0.1 to 0.7 in steps of 0.05.
-SLIDER_FRICTION = np.round(np.linspace(0.1, 0.7, 13), 10)
+#: The slider grid's friction coefficients: 0.1 to 0.7 in steps of 0.05, and the nominal 0.47 of
+#: the cast aluminium 356.0 disc (Table 3.5), at which the damper is calibrated.
+SLIDER_FRICTION = np.unique(np.round(np.append(np.linspace(0.1, 0.7, 13), 0.47), 10))
 #: The thesis's airspeed range (Table 4.2) [m/s].
 AIRSPEED_RANGE = (10.7, 43.4)
 

@@ -9,7 +9,7 @@ import pytest
 SITE = Path(__file__).resolve().parents[2] / "_build" / "html"
 #: Pages that must carry plotly figures, and how many.
 FIGURES = {"notebooks/ch2_state_of_the_art.html": 1, "notebooks/ch3_material_research.html": 3,
-           "notebooks/ch4_simulation_model.html": 8,
+           "notebooks/ch4_simulation_model.html": 8, "notebooks/explore_damper.html": 1,
            "notebooks/ch6_planning_budget.html": 2}
 PAGES = ["book/intro.html", "book/notes_on_source.html", "book/references.html", *FIGURES]
 
@@ -83,3 +83,11 @@ def test_chapter_4_reports_validation_and_findings():
     m = re.search(r"largest relative difference over 20 random states: ([0-9.e+-]+)", text)
     assert m and float(m.group(1)) < 1e-9
     assert "In 8 of 8 rows the printed" in text.replace("\n", " ")
+
+
+def test_slider_page_states_the_mapping_and_hides_the_live_cell():
+    html = _read("notebooks/explore_damper.html")
+    text = re.sub(r"<[^>]+>", "", html)
+    assert "live only in a running" in text.replace("\n", " ")
+    assert "application/vnd.jupyter.widget-view+json" not in html and "jupyter-widgets" not in html
+    assert html.count("plotly_sliderchange") == 1

@@ -21,14 +21,14 @@ def grid():
 def test_grid_shape_and_axes(grid):
     r = grid.result
     assert grid.tip_speed_ratios.size == 15 and np.all(np.diff(grid.tip_speed_ratios) > 0)
-    assert r.friction_coefficients.tolist() == pytest.approx(np.linspace(0.1, 0.7, 13).tolist())
-    assert r.state.shape == (15, 13, 4, 144) and r.converged.all()
+    assert r.friction_coefficients.tolist() == pytest.approx(sorted(np.append(np.linspace(0.1, 0.7, 13), 0.47)))
+    assert r.state.shape == (15, 14, 4, 144) and r.converged.all()
     # every trim carries the MTOM with no shaft torque
     for t in grid.trims:
         assert abs(t.residual[0]) < 1e-3 * 854 * 9.80665 and abs(t.residual[1]) < 1e-2
 
 
-@pytest.mark.parametrize("i, j", [(0, 0), (0, 12), (14, 0), (14, 12), (7, 6)])
+@pytest.mark.parametrize("i, j", [(0, 0), (0, 13), (14, 0), (14, 13), (7, 8)])
 def test_grid_harmonics_agree_with_long_time_integration(grid, i, j):
     """Every harmonic of the fast solver within 1e-4 rad of the thesis's method run to convergence."""
     trim = grid.trims[i]
@@ -77,4 +77,4 @@ def test_grid_validation():
         steady_state_grid(MODEL, [f], [0.0])
     with pytest.raises(ValueError, match="the model has no damper"):
         steady_state_grid(dc.replace(MODEL, damper=None), [f], [0.3])
-    assert SLIDER_FRICTION.size == 13
+    assert SLIDER_FRICTION.size == 14 and 0.47 in SLIDER_FRICTION

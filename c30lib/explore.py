@@ -1,0 +1,109 @@
+"""The data behind the site's sliders: tip-speed ratio x in-flight friction coefficient.
+
+The damper is tightened on the ground until the spring balance reads its calibration torque
+(thesis section 2.1), which sets the axial force for the disc material's *nominal* friction
+coefficient (Table 3.5). In flight the pads may have another coefficient (hot, worn,
+contaminated): the force stays as set, so the sliding torque scales with the coefficient, and
+with it the lag motion and the energy the damper takes out per revolution. Table 3.5's check is
+shown two ways: the stress under the force as set (which the in-flight coefficient does not
+change), and the force and stress that would restore the calibrated torque at the in-flight
+coefficient, with their margin against the material's compressive strength.
+
+No plotting here: :func:`c30lib.figures.slider_figure` draws what :func:`slider_data` returns.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .damper import compression_force, contact_stress
+from .materials import load_materials
+from .rotor.grid import SLIDER_FRICTION, SliderGrid, slider_grid
+from .rotor.params import RotorModel
+from .units import MEGAPASCAL, rad_s_to_rpm
+
+
+@dataclass(frozen=True)
+class SliderData:
+    """Everything the slider figure shows, on the grid (n tip-speed ratios x m friction coefficients).
+
+    Angles in radians, torques in N m, energies in J, forces in N, stresses in Pa.
+    """
+
+    tip_speed_ratios: np.ndarray      # (n,)
+    friction_coefficients: np.ndarray  # (m,)
+    airspeed: np.ndarray               # (n,) [m/s]
+    rotor_speed: np.ndarray            # (n,) [rad/s]
+    disc_incidence: np.ndarray         # (n,) [rad]
+    induced_velocity: np.ndarray       # (n,) [m/s]
+    azimuth: np.ndarray                # (SAMPLES,) from downwind [rad]
+    flap: np.ndarray                   # (n, m, SAMPLES)
+    lag: np.ndarray                    # (n, m, SAMPLES)
+    damper_torque: np.ndarray          # (n, m, SAMPLES), the damper's moment opposing the lag rate
+    damper_energy: np.ndarray          # (n, m) per revolution, one blade
+    sliding_torque: np.ndarray         # (m,)
+    force_as_set: float
+    stress_as_set: float
+    restoring_force: np.ndarray        # (m,) force that would restore the calibrated torque
+    restoring_stress: np.ndarray       # (m,)
+    compressive_strength: float
+    material: str
+    nominal_friction: float
+    calibration_torque: float
+
+    def __post_init__(self) -> None:
+        n, m = self.tip_speed_ratios.size, self.friction_coefficients.size
+        for name in ("flap", "lag", "damper_torque"):
+            shape = getattr(self, name).shape
+            if shape[:2] != (n, m):
+                raise ValueError(f"{name} covers a {shape[0]} x {shape[1]} grid, but the sliders offer "
+                                 f"{n} tip-speed ratios x {m} friction coefficients")
+        if self.damper_energy.shape != (n, m):
+            raise ValueError(f"damper_energy has shape {self.damper_energy.shape}, expected {(n, m)}")
+        for name in ("flap", "lag", "damper_torque", "damper_energy"):
+            if not np.all(np.isfinite(getattr(self, name))):
+                raise ValueError(f"{name} has a missing or non-finite value: the grid does not cover every slider position")
+
+
+def slider_data(model: RotorModel, pitch: float, material: str = "356.0", grid: SliderGrid | None = None) -> SliderData:
+    """Solve the slider grid and gather what the page shows, for the disc ``material`` (a Table B.1 grade)."""
+    mats = load_materials()
+    if material not in mats.index:
+        raise ValueError(f"material must be a grade of Table B.1 ({', '.join(mats.index)}); got {material!r}")
+    g = slider_grid(model, pitch) if grid is None else grid
+    r = g.result
+    if not r.converged.all():
+        raise ValueError("the slider grid has cases without a steady state; the page would show a transient")
+    d = model.damper
+    mus = r.friction_coefficients
+    torque_s = d.calibration_torque * mus / d.nominal_friction
+    omega = np.array([f.rotor_speed for f in r.flights])
+    rate = r.state[:, :, 3, :]
+    torque = -torque_s[None, :, None] * np.tanh(rate / d.lag_rate_scale)
+    period = 2 * math.pi / omega
+    energy = -np.mean(torque * rate, axis=2) * period[:, None]
+    force = d.compression_force
+    restoring = np.array([compression_force(d.calibration_torque, mu, d.geometry) for mu in mus])
+    return SliderData(
+        tip_speed_ratios=g.tip_speed_ratios, friction_coefficients=mus, airspeed=g.airspeeds,
+        rotor_speed=omega, disc_incidence=np.array([f.disc_incidence for f in r.flights]),
+        induced_velocity=np.array([t.model.inflow for t in g.trims]), azimuth=r.azimuth,
+        flap=r.state[:, :, 0, :], lag=r.state[:, :, 1, :], damper_torque=torque, damper_energy=energy,
+        sliding_torque=torque_s, force_as_set=force, stress_as_set=contact_stress(force, d.geometry),
+        restoring_force=restoring, restoring_stress=restoring / d.geometry.contact_area,
+        compressive_strength=float(mats.at[material, "compressive_strength_MPa"]) * MEGAPASCAL,
+        material=material, nominal_friction=d.nominal_friction, calibration_torque=d.calibration_torque)
+
+
+def step_table(data: SliderData):
+    """How each tip-speed-ratio step maps to a flight condition (for the page)."""
+    import pandas as pd
+
+    return pd.DataFrame({"tip-speed ratio μ": data.tip_speed_ratios, "airspeed [m/s]": data.airspeed,
+                         "airspeed [mph]": data.airspeed / 0.44704,
+                         "rotor speed [rpm]": [rad_s_to_rpm(w) for w in data.rotor_speed],
+                         "disc incidence [deg]": np.degrees(data.disc_incidence),
+                         "induced velocity [m/s]": data.induced_velocity})

@@ -1,0 +1,83 @@
+"""Live sliders for Jupyter (the only module that imports ipywidgets).
+
+In a running kernel these re-solve the steady revolution at each move with the fast solver
+(warm-started from the previous position). In the static site there is no kernel and the
+callbacks never run; the plotly sliders of :func:`c30lib.figures.slider_figure` stand in.
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+import math
+
+import ipywidgets as widgets
+import numpy as np
+
+from . import figures
+from .damper import compression_force, contact_stress
+from .materials import load_materials
+from .rotor.steady import steady_state
+
+
+class LiveExplorer:
+    """Tip-speed ratio, friction coefficient and disc material, re-solved live.
+
+    Parameters
+    ----------
+    grid : SliderGrid
+        Supplies the trimmed flight condition behind each tip-speed-ratio step.
+    """
+
+    def __init__(self, grid) -> None:
+        self.grid = grid
+        self.materials = load_materials()
+        self._previous = None
+        mus = [f"{m:.3f}" for m in grid.tip_speed_ratios]
+        self.mu = widgets.SelectionSlider(options=mus, value=mus[len(mus) // 2], description="μ (tip speed)",
+                                          continuous_update=False)
+        self.friction = widgets.FloatSlider(value=0.47, min=0.1, max=0.7, step=0.01, description="pads μ",
+                                            continuous_update=False, readout_format=".2f")
+        self.material = widgets.Dropdown(options=list(self.materials.index), value="356.0", description="disc")
+        self.readout = widgets.HTML()
+        self.plot = widgets.Output()
+        for w in (self.mu, self.friction, self.material):
+            w.observe(lambda change: self.refresh(), names="value")
+
+    def solve(self, mu_index: int, friction: float, material: str):
+        """Steady revolution and damper figures for one choice; returns (SteadyState, dict of readouts)."""
+        if material not in self.materials.index:
+            raise ValueError(f"material must be a grade of Table B.1; got {material!r}")
+        if not (isinstance(friction, (int, float)) and math.isfinite(friction) and friction > 0):
+            raise ValueError(f"friction must be a number > 0; got {friction!r}")
+        trim = self.grid.trims[mu_index]
+        row = self.materials.loc[material]
+        nominal = float(row["friction_coefficient_min"])  # the coefficient the damper is calibrated for (Table 3.5)
+        damper = dc.replace(trim.model.damper, nominal_friction=nominal, friction_coefficient=float(friction))
+        model = dc.replace(trim.model, damper=damper)
+        s = steady_state(model, trim.flight, warm_start=self._previous)
+        self._previous = s
+        torque = -damper.sliding_torque * np.tanh(s.state[3] / damper.lag_rate_scale)
+        energy = -float(np.mean(torque * s.state[3])) * 2 * math.pi / trim.flight.rotor_speed
+        restore = compression_force(damper.calibration_torque, float(friction), damper.geometry)
+        stress = contact_stress(restore, damper.geometry)
+        sm = float(row["compressive_strength_MPa"]) * 1e6
+        return s, {"sliding torque [N m]": damper.sliding_torque, "damper energy [J/rev]": energy,
+                   "force as set [N]": damper.compression_force,
+                   "force to restore the calibrated torque [N]": restore, "stress [Pa]": stress,
+                   "S_m / S": sm / stress, "converged": s.converged, "method": s.method}
+
+    def refresh(self) -> None:
+        i = self.mu.index
+        s, out = self.solve(i, self.friction.value, self.material.value)
+        self.readout.value = "<br>".join(f"{k}: {v:.4g}" if isinstance(v, float) else f"{k}: {v}" for k, v in out.items())
+        self.plot.clear_output(wait=True)
+        with self.plot:
+            from IPython.display import display
+            display(figures.revolution_figure(s.azimuth, {"flap β": s.flap, "lag ξ": s.lag},
+                                              f"μ = {self.grid.tip_speed_ratios[i]:.3f}, pads μ = {self.friction.value:.2f}",
+                                              "angle [deg]"))
+
+    def widget(self):
+        """The assembled controls, readout and plot."""
+        self.refresh()
+        return widgets.VBox([widgets.HBox([self.mu, self.friction, self.material]), self.readout, self.plot])

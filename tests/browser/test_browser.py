@@ -1,0 +1,163 @@
+"""The built site in a real browser: Debian's Chromium driven by Playwright, served on loopback.
+
+On every page: no console error, no page error, no request leaving loopback. On the slider page:
+moving each slider changes the plotted data to exactly what c30lib computes for the chosen values.
+A screenshot of each slider page is saved under _build/screenshots/.
+
+Needs /usr/bin/chromium (`apt-get install -y chromium`). `C30_SKIP_BROWSER=1` skips it explicitly.
+"""
+
+import functools
+import http.server
+import os
+import threading
+from pathlib import Path
+from urllib.parse import urlparse
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+SITE = ROOT / "_build" / "html"
+SHOTS = ROOT / "_build" / "screenshots"
+CHROMIUM = "/usr/bin/chromium"
+SLIDER_PAGES = ["notebooks/explore_damper.html"]
+
+if os.environ.get("C30_SKIP_BROWSER") == "1":
+    pytest.skip("browser test skipped on request (C30_SKIP_BROWSER=1)", allow_module_level=True)
+if not Path(CHROMIUM).exists():
+    pytest.fail(f"the browser test needs Chromium at {CHROMIUM}: apt-get install -y chromium "
+                "(or set C30_SKIP_BROWSER=1 to skip it explicitly)", pytrace=False)
+
+from playwright.sync_api import sync_playwright  # noqa: E402
+
+
+class _Quiet(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+
+
+@pytest.fixture(scope="module")
+def server():
+    handler = functools.partial(_Quiet, directory=str(SITE))
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=httpd.serve_forever, daemon=True)
+    thread.start()
+    yield f"http://127.0.0.1:{httpd.server_address[1]}"
+    httpd.shutdown()
+
+
+@pytest.fixture(scope="module")
+def browser():
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, args=[
+            "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+            "--disable-component-update", "--disable-sync", "--no-first-run"])
+        yield b
+        b.close()
+
+
+def _pages():
+    return sorted(str(p.relative_to(SITE)) for p in list(SITE.glob("book/*.html")) + list(SITE.glob("notebooks/*.html")))
+
+
+def _open(browser, url):
+    """A page whose every request must stay on loopback; returns (page, problems)."""
+    page = browser.new_page(viewport={"width": 1200, "height": 1400})
+    problems = []
+    page.on("console", lambda m: problems.append(f"console {m.type}: {m.text}") if m.type == "error" else None)
+    page.on("pageerror", lambda e: problems.append(f"page error: {e}"))
+
+    def route(r):
+        host = urlparse(r.request.url).hostname
+        if r.request.url.startswith(("data:", "blob:")) or host in ("127.0.0.1", "localhost"):
+            r.continue_()
+        else:
+            problems.append(f"request leaving loopback: {r.request.url}")
+            r.abort()
+
+    page.route("**/*", route)
+    page.goto(url, wait_until="load")
+    page.wait_for_timeout(800)
+    return page, problems
+
+
+def test_every_page_is_clean_and_self_contained(server, browser):
+    pages = _pages()
+    assert len(pages) >= 8
+    failures = {}
+    for rel in pages:
+        page, problems = _open(browser, f"{server}/{rel}")
+        if problems:
+            failures[rel] = problems
+        page.close()
+    assert not failures, failures
+
+
+@pytest.fixture(scope="module")
+def expected():
+    from c30lib.explore import slider_data
+    from c30lib.rotor import thesis_model
+    from c30lib.rotor.cases import calibrated_pitch
+
+    model = thesis_model()
+    return slider_data(model, calibrated_pitch(model).flight.pitch, material="356.0")
+
+
+READ = """() => { const gd = document.querySelector('.plotly-graph-div');
+  return {active: gd.layout.sliders.map(s => s.active),
+          y: [0, 1, 2].map(k => Array.from(gd._fullData[k].y)),
+          text: gd.layout.annotations[gd.layout.annotations.length - 1].text}; }"""
+
+
+def _curve(data, values):
+    psi = np.degrees((data.azimuth + np.pi) % (2 * np.pi))
+    order = np.argsort(psi)
+    v = np.asarray(values)[order]
+    return np.append(v, v[0])
+
+
+def _check(data, shown, i, j):
+    assert shown["active"] == [i, j]
+    want = [_curve(data, np.degrees(data.flap[i, j])), _curve(data, np.degrees(data.lag[i, j])),
+            _curve(data, data.damper_torque[i, j])]
+    for got, exp in zip(shown["y"], want):
+        assert np.allclose(got, exp, rtol=1e-12, atol=1e-12)
+    assert f"μ = {data.tip_speed_ratios[i]:.3f}" in shown["text"]
+    assert f"pads μ = {data.friction_coefficients[j]:.2f}" in shown["text"]
+
+
+@pytest.mark.parametrize("rel", SLIDER_PAGES)
+def test_sliders_show_what_c30lib_computes(server, browser, expected, rel):
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    page, problems = _open(browser, f"{server}/{rel}")
+    data = expected
+    n, m = data.tip_speed_ratios.size, data.friction_coefficients.size
+    shown = page.evaluate(READ)
+    i, j = shown["active"]
+    _check(data, shown, i, j)
+    rails = page.locator("rect.slider-rail-touch-rect")
+    assert rails.count() == 2
+    moves = 0
+    for slider, targets in ((0, [0, n - 1, n // 3]), (1, [0, m - 1, m // 2])):
+        rails.nth(slider).scroll_into_view_if_needed()
+        for target in targets:
+            box = rails.nth(slider).bounding_box()
+            count = n if slider == 0 else m
+            # the rail's ends carry the first and last steps; click the target step's position
+            frac = (target + 0.5) / count
+            page.mouse.click(box["x"] + box["width"] * frac, box["y"] + box["height"] / 2)
+            page.wait_for_timeout(300)
+            shown = page.evaluate(READ)
+            if slider == 0:
+                i = shown["active"][0]
+                assert i == target, (shown["active"], target)
+            else:
+                j = shown["active"][1]
+                assert j == target, (shown["active"], target)
+            _check(data, shown, i, j)
+            moves += 1
+    page.screenshot(path=str(SHOTS / (Path(rel).stem + ".png")), full_page=True)
+    assert not problems, problems
+    assert moves == 6
+    page.close()
