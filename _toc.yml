@@ -2,7 +2,7 @@ format: jb-book
 root: book/intro
 parts:
   - caption: The friction-damper disc
-    numbered: true
+    numbered: false
     chapters:
       - file: notebooks/ch2_state_of_the_art
       - file: notebooks/ch3_material_research

@@ -108,12 +108,15 @@ def revolution_figure(azimuth: np.ndarray, curves: dict[str, np.ndarray], title:
     return fig
 
 
-def history_figure(histories: dict[str, tuple[np.ndarray, np.ndarray]], title: str, y_title: str) -> go.Figure:
-    """Angle against revolutions from rest (thesis Figs. C.2-C.17); values in radians."""
+def history_figure(histories: dict[str, tuple[np.ndarray, np.ndarray]], title: str, y_title: str,
+                   y_range: tuple[float, float] | None = None) -> go.Figure:
+    """Angle against revolutions from rest (thesis Figs. C.2-C.17); values in radians, ``y_range`` in degrees."""
     fig = go.Figure()
     for name, (rev, values) in histories.items():
         fig.add_scatter(x=np.asarray(rev), y=np.degrees(np.asarray(values)), name=name, mode="lines")
     fig.update_layout(title=title, xaxis_title="revolutions", yaxis_title=y_title, height=430)
+    if y_range is not None:
+        fig.update_yaxes(range=list(y_range))
     return fig
 
 

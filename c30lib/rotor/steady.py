@@ -59,7 +59,6 @@ class SteadyState:
     revolutions: int
     residual: float
     method: str
-    history: object = field(default=None, repr=False)
     jacobian: object = field(default=None, repr=False)  # of the one-revolution map, for warm starts
 
     @property
@@ -71,8 +70,8 @@ class SteadyState:
         return self.state[1]
 
 
-def _result(eq: BladeEquations, y_start, t_start, converged, revolutions, residual, method, history=None,
-            jacobian=None, steps: int = STEPS, samples=None) -> SteadyState:
+def _result(eq: BladeEquations, y_start, t_start, converged, revolutions, residual, method, jacobian=None,
+            steps: int = STEPS, samples=None) -> SteadyState:
     if t_start != 0.0:
         raise ValueError("a steady revolution starts at psi = 0")
     if samples is None:
@@ -82,8 +81,7 @@ def _result(eq: BladeEquations, y_start, t_start, converged, revolutions, residu
     phase = (first_harmonic_phase(lh) - first_harmonic_phase(fh) + math.pi) % (2 * math.pi) - math.pi
     return SteadyState(azimuth=np.linspace(0.0, 2 * math.pi, SAMPLES, endpoint=False), state=state,
                        flap_harmonics=fh, lag_harmonics=lh, phase=phase, converged=converged,
-                       revolutions=revolutions, residual=residual, method=method, history=history,
-                       jacobian=jacobian)
+                       revolutions=revolutions, residual=residual, method=method, jacobian=jacobian)
 
 
 def _check_settings(tolerance, max_revolutions):
