@@ -147,7 +147,13 @@ def test_sliders_show_what_c30lib_computes(server, browser, expected, rel):
             # the rail's ends carry the first and last steps; click the target step's position
             frac = (target + 0.5) / count
             page.mouse.click(box["x"] + box["width"] * frac, box["y"] + box["height"] / 2)
-            page.wait_for_timeout(300)
+            # wait (up to 10 s on a busy machine) until the slider has moved and its frame is drawn
+            label = (f"μ = {data.tip_speed_ratios[target]:.3f}" if slider == 0
+                     else f"pads μ = {data.friction_coefficients[target]:.2f}")
+            page.wait_for_function(
+                "([s, k, label]) => { const gd = document.querySelector('.plotly-graph-div');"
+                " const a = gd.layout.annotations; return gd.layout.sliders[s].active === k"
+                " && a[a.length - 1].text.includes(label); }", arg=[slider, target, label], timeout=10000)
             shown = page.evaluate(READ)
             if slider == 0:
                 i = shown["active"][0]
