@@ -188,6 +188,7 @@ def test_no_steady_state_is_flagged_not_returned_as_steady():
     f = FlightCondition(airspeed=43.2, rotor_speed=22.0, disc_incidence=deg_to_rad(30.0), pitch=deg_to_rad(4.0))
     s = steady_state(MODEL, f, max_revolutions=12)
     assert not s.converged and s.residual > 1.0
+    assert s.method == "time integration (shooting did not converge)"  # the fallback says which method ran
     with pytest.raises(NotConvergedError, match="no steady state within 12 revolutions"):
         steady_state(MODEL, f, max_revolutions=12, raise_if_not_converged=True)
 
