@@ -1,0 +1,71 @@
+"""The vector-form moments (used by the loads) against the compiled right-hand side, and the loads
+against an independent balance of the hinge's reaction."""
+
+import dataclasses as dc
+import math
+
+import numpy as np
+import pytest
+
+from c30lib.rotor import FlightCondition, steady_state, thesis_model
+from c30lib.rotor.eom import BladeEquations
+from c30lib.rotor.loads import rotor_loads
+from c30lib.units import deg_to_rad
+
+MODEL = dc.replace(thesis_model(), inflow=1.0)
+FLIGHT = FlightCondition(airspeed=35.0, rotor_speed=21.5, disc_incidence=deg_to_rad(2.0), pitch=deg_to_rad(4.0))
+
+
+def _vector_accelerations(eq, t, y):
+    """Euler's equation assembled from the hub-frame moment methods, solved for the accelerations."""
+    ax = eq.axes(t, y)
+    i_h = eq.inertia_tensor(ax)
+    om = eq.angular_velocity(ax, y)
+    alpha0 = y[2] * (eq.omega - y[3]) * ax["x2"]
+    g = np.stack([-ax["y2"], -ax["z1"]])
+    residual = eq.external_moment(t, y, ax) - i_h @ alpha0 - np.cross(om, i_h @ om)
+    return np.linalg.solve(g @ i_h @ g.T, g @ residual)
+
+
+def test_vector_form_matches_compiled_kernel():
+    eq = BladeEquations(MODEL, FLIGHT)
+    rng = np.random.default_rng(3)
+    for _ in range(10):
+        y = rng.normal(size=4) * [0.1, 0.1, 1.0, 1.0]
+        t = rng.uniform(0, 1)
+        assert np.allclose(_vector_accelerations(eq, t, y), eq.accelerations(t, y), rtol=1e-10, atol=1e-9)
+
+
+def test_shaft_torque_from_the_hinge_reaction():
+    """Mean torque the hub applies through the hinge (hinge force x e, plus the damper about the shaft)
+    equals the loads' shaft torque, which is computed from the aerodynamic and gravity torques instead."""
+    s = steady_state(MODEL, FLIGHT)
+    loads = rotor_loads(MODEL, FLIGHT, s)
+    eq = BladeEquations(MODEL, FLIGHT)
+    b = MODEL.blade
+    torques = []
+    for psi, y in zip(s.azimuth, s.state.T):
+        t = psi / FLIGHT.rotor_speed
+        ax = eq.axes(t, y)
+        om = eq.angular_velocity(ax, y)
+        acc = eq.accelerations(t, y)
+        alpha = y[2] * (eq.omega - y[3]) * ax["x2"] - acc[0] * ax["y2"] - acc[1] * ax["z1"]
+        r_cm = b.centre_of_mass * ax["x4"]
+        a_h = -eq.omega**2 * eq.e * ax["x1"]
+        a_cm = a_h + np.cross(alpha, r_cm) + np.cross(om, np.cross(om, r_cm))
+        _, _, _, f_y, f_z = eq.element_loads(t, y, ax)
+        f_aero = (eq.weights @ f_y) * ax["y4"] + (eq.weights @ f_z) * ax["z4"]
+        hinge_force = b.mass * a_cm - f_aero - b.mass * eq.g_hub  # force of the hub on the blade
+        damper = eq.damper_moment(ax, y)
+        torques.append(np.cross(eq.e * ax["x1"], hinge_force)[2] + damper[2])
+    assert np.mean(torques) * MODEL.blade_count == pytest.approx(loads.shaft_torque, rel=1e-3, abs=0.5)
+
+
+def test_damper_energy_is_the_work_of_its_torque():
+    s = steady_state(MODEL, FLIGHT)
+    loads = rotor_loads(MODEL, FLIGHT, s)
+    period = 2 * math.pi / FLIGHT.rotor_speed
+    d = MODEL.damper
+    power = d.sliding_torque * np.tanh(s.state[3] / d.lag_rate_scale) * s.state[3]
+    assert loads.damper_energy == pytest.approx(np.mean(power) * period)
+    assert loads.damper_energy > 0
