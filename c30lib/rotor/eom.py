@@ -72,7 +72,6 @@ class BladeEquations:
         w[0] = w[-1] = 0.5 * (x[1] - x[0])
         self.stations, self.weights = x, w  # trapezoid (eq. 4.42)
         self._wx = w * x
-        self._ct, self._st = math.cos(flight.pitch), math.sin(flight.pitch)
         self._half_rho_c = 0.5 * model.air.density * b.chord
         self.params = parameter_vector(model, flight)
 
