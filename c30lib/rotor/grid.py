@@ -1,9 +1,9 @@
 """Batched periodic steady states over a grid, and the grid behind the site's sliders.
 
 :func:`steady_state_grid` solves every (flight condition, damper friction coefficient) pair of a
-grid at once: Newton's method on the one-revolution map with a finite-difference Jacobian and
-Broyden updates, each iteration one compiled, parallel RK4 revolution for all unsolved cases
-(:func:`c30lib.rotor.kernel.revolutions`). A case where Newton does not converge falls back to
+grid at once with the same Newton iteration as :func:`~c30lib.rotor.steady.steady_state`
+(:func:`~c30lib.rotor.steady.newton`), each iteration one compiled, parallel RK4 revolution for
+all unsolved cases. A case where Newton does not converge falls back to
 time integration, and its method says so.
 
 :func:`slider_grid` builds the grid the book's sliders use: the thesis's airspeed range (Table
@@ -23,9 +23,9 @@ import numpy as np
 from .. import thesis
 from . import kernel
 from .eom import BladeEquations, parameter_vector
-from .harmonics import HARMONICS, first_harmonic_phase, fourier_coefficients
+from .harmonics import HARMONICS
 from .params import FlightCondition, RotorModel
-from .steady import SAMPLES, STEPS, SteadyState, steady_state
+from .steady import SAMPLES, STEPS, newton, steady_state, summarize
 
 HARMONIC_NAMES = ["a0"] + [f"{c}{k}" for k in range(1, HARMONICS + 1) for c in "ab"]
 
@@ -96,7 +96,7 @@ def steady_state_grid(model: RotorModel, flights, friction_coefficients, *, tole
     tolerance : float
         The convergence criterion of :func:`~c30lib.rotor.steady.steady_state`.
     initial_states : ndarray, optional
-        (n, m, 4) starting states at psi = 0; default: five revolutions from rest.
+        (n, m, 4) starting states at psi = 0; default: two revolutions from rest.
     """
     flights = list(flights)
     if not flights:
@@ -109,48 +109,18 @@ def steady_state_grid(model: RotorModel, flights, friction_coefficients, *, tole
         raise ValueError(f"friction_coefficients must be > 0; got {mus[mus <= 0].tolist()}")
     n, m = len(flights), mus.size
     models = [_with_friction(model, mu) for mu in mus]
-    eqs = [[BladeEquations(models[j], flights[i]) for j in range(m)] for i in range(n)]
     params = np.array([[parameter_vector(models[j], flights[i]) for j in range(m)] for i in range(n)]).reshape(n * m, -1)
-    ref = eqs[0][0]
+    ref = BladeEquations(models[0], flights[0])  # the span stations are the same for every case
     x, wx = ref.stations, ref._wx
-    omega = params[:, 0]
-    scale = np.stack([np.ones_like(omega), np.ones_like(omega), 1 / omega, 1 / omega], axis=1)
 
     if initial_states is None:
         y = np.zeros((n * m, 4))
-        for _ in range(5):
+        for _ in range(2):
             y = kernel.revolutions(y, params, x, wx, STEPS)
     else:
         y = np.asarray(initial_states, dtype=float).reshape(n * m, 4).copy()
-    p = kernel.revolutions(y, params, x, wx, STEPS)
-    r = p - y
-    jac = np.empty((n * m, 4, 4))
-    for j in range(4):
-        h = 1e-6 / scale[:, j]
-        yj = y.copy()
-        yj[:, j] += h
-        jac[:, :, j] = (kernel.revolutions(yj, params, x, wx, STEPS) - p) / h[:, None]
-    jac -= np.eye(4)
-    if not model.lag_free:
-        jac[:, 1, :], jac[:, :, 1], jac[:, 3, :], jac[:, :, 3] = 0.0, 0.0, 0.0, 0.0
-        jac[:, 1, 1] = jac[:, 3, 3] = -1.0
-    residual = np.max(np.abs(r) * scale, axis=1)
-    done = residual < tolerance
-    for _ in range(max_iterations):
-        todo = np.flatnonzero(~done)
-        if todo.size == 0:
-            break
-        step = np.linalg.solve(jac[todo], -r[todo][..., None])[..., 0]
-        big = np.max(np.abs(step[:, :2]), axis=1)
-        step *= np.where(big > 0.2, 0.2 / np.maximum(big, 1e-300), 1.0)[:, None]
-        y_new = y[todo] + step
-        p_new = kernel.revolutions(y_new, params[todo], x, wx, STEPS)
-        r_new = p_new - y_new
-        dr = r_new - r[todo] - np.einsum("nij,nj->ni", jac[todo], step)
-        jac[todo] += np.einsum("ni,nj->nij", dr, step) / np.einsum("ni,ni->n", step, step)[:, None, None]
-        y[todo], p[todo], r[todo] = y_new, p_new, r_new
-        residual[todo] = np.max(np.abs(r_new) * scale[todo], axis=1)
-        done = residual < tolerance
+    y, _, done, _, _ = newton(params, y, x, wx, tolerance=tolerance, max_iterations=max_iterations,
+                              lag_free=model.lag_free)
 
     state = np.empty((n * m, 4, SAMPLES))
     methods = np.full(n * m, "shooting", dtype=object)
@@ -158,17 +128,15 @@ def steady_state_grid(model: RotorModel, flights, friction_coefficients, *, tole
     for k in range(n * m):
         i, j = divmod(k, m)
         if done[k]:
-            _, samples = kernel.revolution(p[k], params[k], x, wx, STEPS, SAMPLES)
-            state[k] = samples.T
+            state[k] = kernel.revolution(y[k], params[k], x, wx, STEPS, SAMPLES)[1].T
         else:
             s = steady_state(models[j], flights[i], tolerance=tolerance, method="time integration")
             state[k], converged[k] = s.state, s.converged
             methods[k] = "time integration (shooting did not converge)"
-    fh = np.array([[fourier_coefficients(state[k, 0])[c] for c in HARMONIC_NAMES] for k in range(n * m)])
-    lh = np.array([[fourier_coefficients(state[k, 1])[c] for c in HARMONIC_NAMES] for k in range(n * m)])
-    phase = np.array([(first_harmonic_phase(dict(zip(HARMONIC_NAMES, lh[k])))
-                       - first_harmonic_phase(dict(zip(HARMONIC_NAMES, fh[k]))) + math.pi) % (2 * math.pi) - math.pi
-                      for k in range(n * m)])
+    summaries = [summarize(state[k]) for k in range(n * m)]
+    fh = np.array([[f[c] for c in HARMONIC_NAMES] for f, _, _ in summaries])
+    lh = np.array([[g[c] for c in HARMONIC_NAMES] for _, g, _ in summaries])
+    phase = np.array([ph for _, _, ph in summaries])
     return GridResult(friction_coefficients=mus, flights=flights, state=state.reshape(n, m, 4, SAMPLES),
                       flap_harmonics=fh.reshape(n, m, -1), lag_harmonics=lh.reshape(n, m, -1),
                       phase=phase.reshape(n, m), converged=converged.reshape(n, m), method=methods.reshape(n, m))

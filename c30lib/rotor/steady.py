@@ -70,15 +70,19 @@ class SteadyState:
         return self.state[1]
 
 
-def _result(eq: BladeEquations, y_start, t_start, converged, revolutions, residual, method, jacobian=None,
-            steps: int = STEPS, samples=None) -> SteadyState:
-    if t_start != 0.0:
-        raise ValueError("a steady revolution starts at psi = 0")
-    if samples is None:
-        _, samples = kernel.revolution(np.asarray(y_start, dtype=float), eq.params, eq.stations, eq._wx, steps, SAMPLES)
-    state = samples.T.copy()
+def summarize(state: np.ndarray) -> tuple[dict, dict, float]:
+    """Flap and lag harmonics of one sampled revolution (4, SAMPLES), and the lag-minus-flap phase."""
     fh, lh = fourier_coefficients(state[0]), fourier_coefficients(state[1])
     phase = (first_harmonic_phase(lh) - first_harmonic_phase(fh) + math.pi) % (2 * math.pi) - math.pi
+    return fh, lh, phase
+
+
+def _result(eq: BladeEquations, y_start, converged, revolutions, residual, method, jacobian=None,
+            steps: int = STEPS) -> SteadyState:
+    """The revolution from ``y_start`` (psi = 0), sampled, with its harmonics."""
+    _, samples = kernel.revolution(np.asarray(y_start, dtype=float), eq.params, eq.stations, eq._wx, steps, SAMPLES)
+    state = samples.T.copy()
+    fh, lh, phase = summarize(state)
     return SteadyState(azimuth=np.linspace(0.0, 2 * math.pi, SAMPLES, endpoint=False), state=state,
                        flap_harmonics=fh, lag_harmonics=lh, phase=phase, converged=converged,
                        revolutions=revolutions, residual=residual, method=method, jacobian=jacobian)
@@ -97,56 +101,76 @@ def _one_revolution(eq: BladeEquations, y, rtol: float) -> np.ndarray:
     return integrate(eq, y, 0.0, period, points_per_revolution=1, rtol=rtol, atol=rtol * 1e-2).state[:, -1]
 
 
-def _fast_revolution(eq: BladeEquations, y, steps: int = STEPS) -> np.ndarray:
-    """The one-revolution map P(y) by compiled fixed-step RK4 (``steps`` steps)."""
-    return kernel.revolution(np.asarray(y, dtype=float), eq.params, eq.stations, eq._wx, steps, 1)[0]
+def state_scale(omega) -> np.ndarray:
+    """Weights that make the convergence criterion: 1 on the angles, 1/Omega on the rates; (n, 4)."""
+    omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    return np.stack([np.ones_like(omega), np.ones_like(omega), 1 / omega, 1 / omega], axis=1)
 
 
-def _shoot(eq: BladeEquations, y, tolerance: float, max_iterations: int, jacobian=None, steps: int = STEPS):
-    """Newton's method on the one-revolution map, y = P(y).
+def newton(params: np.ndarray, y: np.ndarray, x: np.ndarray, wx: np.ndarray, *, tolerance: float,
+           max_iterations: int, steps: int = STEPS, lag_free: bool = True, jacobian=None):
+    """Newton's method on the one-revolution map y = P(y) for a batch of n cases at once.
 
-    The Jacobian of P is taken once by finite differences on a half-resolution map (or reused
-    from ``jacobian``) and then updated by Broyden's rank-one formula, so that each iteration
-    costs one revolution; that revolution is sampled on the way, so the converged orbit needs no
-    further integration.
+    The Jacobian of P is taken by finite differences on a half-resolution map (unless given) and
+    then updated by Broyden's rank-one formula, so that each iteration costs one compiled, parallel
+    revolution of the unsolved cases (:func:`c30lib.rotor.kernel.revolutions`). A Newton step of
+    more than 0.2 rad in flap or lag is shortened to 0.2 rad.
 
-    Returns (y, residual, revolutions integrated, converged, Jacobian of P, samples), where
-    ``samples`` (SAMPLES x 4) is the revolution from y.
+    Parameters
+    ----------
+    params : ndarray
+        (n, len(kernel.PARAMETERS)).
+    y : ndarray
+        (n, 4) starting states at psi = 0.
+    jacobian : ndarray, optional
+        (n, 4, 4) Jacobian of P to start from (a warm start).
+
+    Returns
+    -------
+    y, residual, converged, jacobian, revolutions
+        The states, their residuals (criterion of :func:`steady_state`), whether each met
+        ``tolerance``, the Jacobians of P, and the revolutions integrated per case (a float: the
+        finite differences run at half resolution).
     """
-    scale = np.array([1.0, 1.0, 1.0 / eq.omega, 1.0 / eq.omega])
-    active = [0, 1, 2, 3] if eq.model.lag_free else [0, 2]  # a locked lag hinge is no unknown
-    args = (eq.params, eq.stations, eq._wx)
-    p, samples = kernel.revolution(np.asarray(y, dtype=float), *args, steps, SAMPLES)
+    y = np.array(y, dtype=float)
+    n = y.shape[0]
+    scale = state_scale(params[:, 0])
+    eye = np.eye(4)
+    p = kernel.revolutions(y, params, x, wx, steps)
     revs = 1.0
-    r = p - y
     if jacobian is None:
         coarse = max(SAMPLES, steps // 2)
-        base = kernel.revolution(np.asarray(y, dtype=float), *args, coarse, 1)[0]
-        jacobian = np.eye(4)
-        for j in active:
-            h = 1e-6 / scale[j]
-            yj = np.array(y, dtype=float)
-            yj[j] += h
-            jacobian[:, j] = (kernel.revolution(yj, *args, coarse, 1)[0] - base) / h
-        revs += (len(active) + 1) * coarse / steps
-    jac = jacobian - np.eye(4)  # Jacobian of the residual r(y) = P(y) - y
-    residual = float(np.max(np.abs(r) * scale))
+        base = kernel.revolutions(y, params, x, wx, coarse)
+        jacobian = np.empty((n, 4, 4))
+        for j in range(4):
+            h = 1e-6 / scale[:, j]
+            yj = y.copy()
+            yj[:, j] += h
+            jacobian[:, :, j] = (kernel.revolutions(yj, params, x, wx, coarse) - base) / h[:, None]
+        revs += 5 * coarse / steps
+    jac = np.array(jacobian, dtype=float).reshape(n, 4, 4) - eye  # of the residual r(y) = P(y) - y
+    if not lag_free:  # a locked lag hinge is no unknown: its rows and columns stay -I, its steps 0
+        jac[:, 1, :] = jac[:, :, 1] = jac[:, 3, :] = jac[:, :, 3] = 0.0
+        jac[:, 1, 1] = jac[:, 3, 3] = -1.0
+    r = p - y
+    residual = np.max(np.abs(r) * scale, axis=1)
+    done = residual < tolerance
     for _ in range(max_iterations):
-        if residual < tolerance:
-            return y, residual, revs, True, jac + np.eye(4), samples
-        step = np.zeros(4)
-        step[active] = np.linalg.solve(jac[np.ix_(active, active)], -r[active])
-        big = np.max(np.abs(step[:2]))
-        if big > 0.2:  # a flap or lag step of more than 0.2 rad is no Newton step: shorten it
-            step *= 0.2 / big
-        y_new = y + step
-        p, samples = kernel.revolution(y_new, *args, steps, SAMPLES)
+        todo = np.flatnonzero(~done)
+        if todo.size == 0:
+            break
+        step = np.linalg.solve(jac[todo], -r[todo][..., None])[..., 0]
+        big = np.max(np.abs(step[:, :2]), axis=1)
+        step *= np.where(big > 0.2, 0.2 / np.maximum(big, 1e-300), 1.0)[:, None]
+        y_new = y[todo] + step
+        r_new = kernel.revolutions(y_new, params[todo], x, wx, steps) - y_new
+        dr = r_new - r[todo] - np.einsum("nij,nj->ni", jac[todo], step)
+        jac[todo] += np.einsum("ni,nj->nij", dr, step) / np.einsum("ni,ni->n", step, step)[:, None, None]
+        y[todo], r[todo] = y_new, r_new
+        residual[todo] = np.max(np.abs(r_new) * scale[todo], axis=1)
+        done = residual < tolerance
         revs += 1
-        r_new = p - y_new
-        jac += np.outer(r_new - r - jac @ step, step) / (step @ step)  # Broyden update
-        y, r = y_new, r_new
-        residual = float(np.max(np.abs(r) * scale))
-    return y, residual, revs, residual < tolerance, jac + np.eye(4), samples
+    return y, residual, done, jac + eye, revs
 
 
 def steady_state(model: RotorModel, flight: FlightCondition, *, tolerance: float = 1e-7,
@@ -189,22 +213,24 @@ def steady_state(model: RotorModel, flight: FlightCondition, *, tolerance: float
     y = np.asarray(initial_state, dtype=float)
     if y.shape != (4,) or not np.all(np.isfinite(y)):
         raise ValueError(f"initial_state must be 4 finite numbers (rad, rad, rad/s, rad/s); got {initial_state!r}")
-    scale = np.array([1.0, 1.0, 1.0 / eq.omega, 1.0 / eq.omega])
+    scale = state_scale(eq.omega)[0]
     rtol = min(1e-8, tolerance * 1e-2)
     done = 0
     if method == "shooting":
         jac0 = None
         if warm_start is not None:
-            y, jac0 = np.asarray(warm_start.state[:, 0], dtype=float), warm_start.jacobian
+            y = np.asarray(warm_start.state[:, 0], dtype=float)
+            jac0 = None if warm_start.jacobian is None else warm_start.jacobian[None]
         else:
             for _ in range(min(2, max_revolutions)):
-                y = _fast_revolution(eq, y, steps)
+                y = kernel.revolution(y, eq.params, eq.stations, eq._wx, steps, 1)[0]
                 done += 1
-        ys, residual, revs, ok, jac, samples = _shoot(eq, y, tolerance, 20, jac0, steps)
-        done += int(math.ceil(revs))
-        if ok:
-            return _result(eq, ys, 0.0, True, done, residual, "shooting", jacobian=jac, steps=steps, samples=samples)
-        method_used = "time integration (shooting did not converge)"
+        ys, res, ok, jac, revs = newton(eq.params[None], y[None], eq.stations, eq._wx, tolerance=tolerance,
+                                        max_iterations=20, steps=steps, lag_free=model.lag_free, jacobian=jac0)
+        done += int(math.ceil(revs)) + 1  # and the revolution that samples the orbit
+        if ok[0]:
+            return _result(eq, ys[0], True, done, float(res[0]), "shooting", jacobian=jac[0], steps=steps)
+        method_used = "time integration (shooting did not converge)"  # from where Newton started
     else:
         method_used = "time integration"
     residual = math.inf
@@ -214,8 +240,8 @@ def steady_state(model: RotorModel, flight: FlightCondition, *, tolerance: float
         residual = float(np.max(np.abs(y_new - y) * scale))
         y = y_new
         if residual < tolerance:
-            return _result(eq, y, 0.0, True, done, residual, method_used)
+            return _result(eq, y, True, done, residual, method_used)
     if raise_if_not_converged:
         raise NotConvergedError(f"no steady state within {max_revolutions} revolutions: the state still changes by "
                                 f"{residual:.3g} rad per revolution (tolerance {tolerance:g} rad)")
-    return _result(eq, y, 0.0, False, done, residual, method_used)
+    return _result(eq, y, False, done, residual, method_used)

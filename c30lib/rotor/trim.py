@@ -21,10 +21,9 @@ import numpy as np
 from scipy.optimize import root
 
 from .._validate import require_positive
-from .eom import BladeEquations
 from .loads import RotorLoads, rotor_loads
 from .params import STANDARD_GRAVITY, FlightCondition, RotorModel
-from .steady import SteadyState, _result, _shoot, steady_state
+from .steady import SteadyState, steady_state
 
 
 class TrimError(RuntimeError):
@@ -95,7 +94,7 @@ def trim_autorotation(model: RotorModel, airspeed: float, *, mass: float, pitch:
         raise ValueError("give exactly one of pitch [rad] and rotor_speed [rad/s]; the other is solved for")
     weight = mass * gravity
     r = model.blade.radius
-    state = {"y": None, "jac": None}
+    previous: list[SteadyState] = []
 
     def build(x):
         a, second, vi = x
@@ -106,16 +105,15 @@ def trim_autorotation(model: RotorModel, airspeed: float, *, mass: float, pitch:
         return replace(model, inflow=vi), fl
 
     def periodic(mod, fl) -> SteadyState:
-        eq = BladeEquations(mod, fl)
-        if state["y"] is not None:
-            y, res, revs, ok, jac, samples = _shoot(eq, state["y"], 1e-8, 20, state["jac"])
-            if ok:
-                state["y"], state["jac"] = y, jac
-                return _result(eq, y, 0.0, True, int(math.ceil(revs)), res, "shooting", samples=samples)
-        s = steady_state(mod, fl, tolerance=1e-8)
+        """The steady revolution, warm-started from the previous evaluation; from rest if that fails."""
+        s = None
+        if previous:
+            s = steady_state(mod, fl, tolerance=1e-8, warm_start=previous[-1], max_revolutions=30)
+        if s is None or not s.converged:
+            s = steady_state(mod, fl, tolerance=1e-8)
         if not s.converged:
             raise TrimError(f"no steady revolution at {fl}")
-        state["y"], state["jac"] = s.state[:, 0].copy(), None
+        previous[:] = [s]
         return s
 
     def equations(x):
