@@ -15,14 +15,14 @@ No plotting here: :func:`c30lib.figures.slider_figure` draws what :func:`slider_
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from .damper import compression_force, contact_stress
 from .materials import load_materials
 from .rotor.grid import SLIDER_FRICTION, SliderGrid, slider_grid
-from .rotor.params import RotorModel
+from .rotor.params import LagDamper, RotorModel
 from .units import MEGAPASCAL, rad_s_to_rpm
 
 
@@ -68,34 +68,59 @@ class SliderData:
                 raise ValueError(f"{name} has a missing or non-finite value: the grid does not cover every slider position")
 
 
-def slider_data(model: RotorModel, pitch: float, material: str = "356.0", grid: SliderGrid | None = None) -> SliderData:
-    """Solve the slider grid and gather what the page shows, for the disc ``material`` (a Table B.1 grade)."""
+def material_damper(damper: LagDamper, material: str) -> LagDamper:
+    """The damper with discs of ``material`` (a Table B.1 grade), calibrated on the ground for the
+    minimum of its friction range, as Table 3.5 does; in flight at that same coefficient."""
     mats = load_materials()
     if material not in mats.index:
         raise ValueError(f"material must be a grade of Table B.1 ({', '.join(mats.index)}); got {material!r}")
-    g = slider_grid(model, pitch) if grid is None else grid
-    r = g.result
+    mu = float(mats.at[material, "friction_coefficient_min"])
+    return replace(damper, nominal_friction=mu, friction_coefficient=mu)
+
+
+def restoring_check(damper: LagDamper, friction_coefficient, compressive_strength: float):
+    """Table 3.5 at an in-flight coefficient: the force that would restore the calibrated torque
+    (eq. 3.9) [N], its contact stress (eq. 3.10) [Pa] and the margin S_m / S [-]."""
+    mu = np.atleast_1d(np.asarray(friction_coefficient, dtype=float))
+    force = np.array([compression_force(damper.calibration_torque, float(m), damper.geometry) for m in mu])
+    stress = force / damper.geometry.contact_area
+    return force, stress, compressive_strength / stress
+
+
+def slider_data(model: RotorModel, pitch: float, material: str = "356.0", grid: SliderGrid | None = None) -> SliderData:
+    """Solve the slider grid and gather what the page shows, for discs of ``material``.
+
+    The grid is solved with the material's damper (:func:`material_damper`); a ``grid`` passed in
+    must have been solved with it.
+    """
+    damper = material_damper(model.damper, material)
+    if grid is None:
+        grid = slider_grid(replace(model, damper=damper), pitch)
+    elif not math.isclose(grid.trims[0].model.damper.nominal_friction, damper.nominal_friction):
+        raise ValueError(f"the grid was solved for a damper calibrated at mu = "
+                         f"{grid.trims[0].model.damper.nominal_friction}, but {material} discs are calibrated at "
+                         f"mu = {damper.nominal_friction}")
+    r = grid.result
     if not r.converged.all():
         raise ValueError("the slider grid has cases without a steady state; the page would show a transient")
-    d = model.damper
     mus = r.friction_coefficients
-    torque_s = d.calibration_torque * mus / d.nominal_friction
+    in_flight = [replace(damper, friction_coefficient=float(m)) for m in mus]
     omega = np.array([f.rotor_speed for f in r.flights])
-    rate = r.state[:, :, 3, :]
-    torque = -torque_s[None, :, None] * np.tanh(rate / d.lag_rate_scale)
     period = 2 * math.pi / omega
-    energy = -np.mean(torque * rate, axis=2) * period[:, None]
-    force = d.compression_force
-    restoring = np.array([compression_force(d.calibration_torque, mu, d.geometry) for mu in mus])
+    rate = r.state[:, :, 3, :]
+    torque = np.stack([d.torque(rate[:, j]) for j, d in enumerate(in_flight)], axis=1)
+    energy = np.stack([d.energy_per_revolution(rate[:, j], period) for j, d in enumerate(in_flight)], axis=1)
+    sm = float(load_materials().at[material, "compressive_strength_MPa"]) * MEGAPASCAL
+    restoring, restoring_stress, _ = restoring_check(damper, mus, sm)
     return SliderData(
-        tip_speed_ratios=g.tip_speed_ratios, friction_coefficients=mus, airspeed=g.airspeeds,
+        tip_speed_ratios=grid.tip_speed_ratios, friction_coefficients=mus, airspeed=grid.airspeeds,
         rotor_speed=omega, disc_incidence=np.array([f.disc_incidence for f in r.flights]),
-        induced_velocity=np.array([t.model.inflow for t in g.trims]), azimuth=r.azimuth,
+        induced_velocity=np.array([t.model.inflow for t in grid.trims]), azimuth=r.azimuth,
         flap=r.state[:, :, 0, :], lag=r.state[:, :, 1, :], damper_torque=torque, damper_energy=energy,
-        sliding_torque=torque_s, force_as_set=force, stress_as_set=contact_stress(force, d.geometry),
-        restoring_force=restoring, restoring_stress=restoring / d.geometry.contact_area,
-        compressive_strength=float(mats.at[material, "compressive_strength_MPa"]) * MEGAPASCAL,
-        material=material, nominal_friction=d.nominal_friction, calibration_torque=d.calibration_torque)
+        sliding_torque=np.array([d.sliding_torque for d in in_flight]), force_as_set=damper.compression_force,
+        stress_as_set=contact_stress(damper.compression_force, damper.geometry), restoring_force=restoring,
+        restoring_stress=restoring_stress, compressive_strength=sm, material=material,
+        nominal_friction=damper.nominal_friction, calibration_torque=damper.calibration_torque)
 
 
 def step_table(data: SliderData):

@@ -11,10 +11,9 @@ import dataclasses as dc
 import math
 
 import ipywidgets as widgets
-import numpy as np
 
 from . import figures
-from .damper import compression_force, contact_stress
+from .explore import material_damper, restoring_check
 from .materials import load_materials
 from .rotor.steady import steady_state
 
@@ -45,26 +44,20 @@ class LiveExplorer:
 
     def solve(self, mu_index: int, friction: float, material: str):
         """Steady revolution and damper figures for one choice; returns (SteadyState, dict of readouts)."""
-        if material not in self.materials.index:
-            raise ValueError(f"material must be a grade of Table B.1; got {material!r}")
         if not (isinstance(friction, (int, float)) and math.isfinite(friction) and friction > 0):
             raise ValueError(f"friction must be a number > 0; got {friction!r}")
         trim = self.grid.trims[mu_index]
-        row = self.materials.loc[material]
-        nominal = float(row["friction_coefficient_min"])  # the coefficient the damper is calibrated for (Table 3.5)
-        damper = dc.replace(trim.model.damper, nominal_friction=nominal, friction_coefficient=float(friction))
+        damper = dc.replace(material_damper(trim.model.damper, material), friction_coefficient=float(friction))
         model = dc.replace(trim.model, damper=damper)
         s = steady_state(model, trim.flight, warm_start=self._previous)
         self._previous = s
-        torque = -damper.sliding_torque * np.tanh(s.state[3] / damper.lag_rate_scale)
-        energy = -float(np.mean(torque * s.state[3])) * 2 * math.pi / trim.flight.rotor_speed
-        restore = compression_force(damper.calibration_torque, float(friction), damper.geometry)
-        stress = contact_stress(restore, damper.geometry)
-        sm = float(row["compressive_strength_MPa"]) * 1e6
+        sm = float(self.materials.at[material, "compressive_strength_MPa"]) * 1e6
+        force, stress, margin = restoring_check(damper, friction, sm)
+        energy = float(damper.energy_per_revolution(s.state[3], 2 * math.pi / trim.flight.rotor_speed))
         return s, {"sliding torque [N m]": damper.sliding_torque, "damper energy [J/rev]": energy,
                    "force as set [N]": damper.compression_force,
-                   "force to restore the calibrated torque [N]": restore, "stress [Pa]": stress,
-                   "S_m / S": sm / stress, "converged": s.converged, "method": s.method}
+                   "force to restore the calibrated torque [N]": float(force[0]), "stress [Pa]": float(stress[0]),
+                   "S_m / S": float(margin[0]), "converged": s.converged, "method": s.method}
 
     def refresh(self) -> None:
         i = self.mu.index

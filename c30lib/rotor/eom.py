@@ -105,8 +105,7 @@ class BladeEquations:
         d = self.model.damper
         if d is None:
             return np.zeros(3)
-        q_xi = -d.sliding_torque * np.tanh(y[3] / d.lag_rate_scale)
-        return q_xi * (-ax["z1"])
+        return float(d.torque(y[3])) * (-ax["z1"])
 
     def element_loads(self, t: float, y, ax=None):
         """Blade-element velocities and forces at each station (eqs. 4.31-4.37).
@@ -195,5 +194,5 @@ class BladeEquations:
 
     def damper_power(self, t: float, y) -> float:
         """Power of the damper's moment on the lag motion, Q_xi xi_dot [W] (never positive)."""
-        ax = self.axes(t, y)
-        return float(self.damper_moment(ax, y) @ (-ax["z1"]) * y[3])
+        d = self.model.damper
+        return 0.0 if d is None else float(d.torque(y[3]) * y[3])

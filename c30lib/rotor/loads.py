@@ -49,7 +49,7 @@ def rotor_loads(model: RotorModel, flight: FlightCondition, steady: SteadyState)
     eq = BladeEquations(model, flight)
     omega = flight.rotor_speed
     period = 2 * math.pi / omega
-    forces, torques, damper = [], [], []
+    forces, torques = [], []
     b = model.blade
     for psi, y in zip(steady.azimuth, steady.state.T):
         t = psi / omega
@@ -67,12 +67,13 @@ def rotor_loads(model: RotorModel, flight: FlightCondition, steady: SteadyState)
         q_grav = b.mass * (r_cm[0] * eq.g_hub[1] - r_cm[1] * eq.g_hub[0])
         forces.append(force)
         torques.append(q_aero + q_grav)
-        damper.append(float(eq.damper_moment(ax, y) @ (-ax["z1"])))
     forces = np.array(forces).mean(axis=0) * model.blade_count
     torque = -float(np.mean(torques)) * model.blade_count
     tau = flight.shaft_tilt
     vertical = float(forces[2] * math.cos(tau) - forces[0] * math.sin(tau))
-    damper = np.array(damper)
-    energy = -float(np.mean(damper * steady.state[3])) * period
+    d = model.damper
+    rate = steady.state[3]
+    damper = d.torque(rate) if d is not None else np.zeros_like(rate)
+    energy = float(d.energy_per_revolution(rate, period)) if d is not None else 0.0
     return RotorLoads(thrust=float(forces[2]), h_force=float(forces[0]), side_force=float(forces[1]),
                       shaft_torque=torque, vertical_force=vertical, damper_torque=damper, damper_energy=energy)

@@ -13,6 +13,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from .. import thesis
 from .._validate import require_finite, require_non_negative, require_positive
 from ..damper import Damper, compression_force, thesis_calibration_torque, thesis_damper
@@ -214,6 +216,16 @@ class LagDamper:
     def sliding_torque(self) -> float:
         """Torque while sliding in flight [N m]."""
         return self.calibration_torque * self.friction_coefficient / self.nominal_friction
+
+    def torque(self, lag_rate):
+        """Moment on the blade about the lag axis, -M_s tanh(xi_dot / xi_dot_0) [N m] (eq. 4.29)."""
+        return -self.sliding_torque * np.tanh(np.asarray(lag_rate) / self.lag_rate_scale)
+
+    def energy_per_revolution(self, lag_rate, period):
+        """Energy taken out of the lag motion over one revolution [J], from lag rates sampled
+        uniformly in time along the last axis; ``period`` [s] broadcasts against the others."""
+        rate = np.asarray(lag_rate, dtype=float)
+        return -np.mean(self.torque(rate) * rate, axis=-1) * period
 
 
 def thesis_lag_damper(friction_coefficient: float | None = None, lag_rate_scale: float = 0.01) -> LagDamper:

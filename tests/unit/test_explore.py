@@ -77,3 +77,11 @@ def test_live_explorer_callback(grid):
         ex.solve(7, -1.0, "356.0")
     ex.widget()  # builds and refreshes without a kernel frontend
     assert "sliding torque" in ex.readout.value
+
+
+def test_a_grid_for_another_disc_is_refused(grid):
+    """The grid's damper was calibrated for 356.0 (mu 0.47); cast-iron discs are calibrated at 0.25."""
+    from c30lib.explore import material_damper
+    assert material_damper(MODEL.damper, "ASTM A536").nominal_friction == 0.25
+    with pytest.raises(ValueError, match=r"calibrated at mu = 0.47, but ASTM A536 discs are calibrated at mu = 0.25"):
+        slider_data(MODEL, grid.pitch, material="ASTM A536", grid=grid)
