@@ -94,14 +94,14 @@ def trimmed_cases(model: RotorModel, pitch: float, mass: float = thesis.MTOM) ->
     return TrimmedCases(pitch=pitch, trims=trims[::-1])
 
 
-def quoted_numbers(steady, azimuth=None) -> dict[str, float]:
+def quoted_numbers(steady) -> dict[str, float]:
     """The quantities the thesis's text quotes for its 96.6 mph case, from a steady revolution [deg].
 
     Flap maximum, minimum and offset (the mean of maximum and minimum, as the thesis reads its
     plot), the azimuths (thesis convention, from the nose) where the flap curve crosses its offset
     (its "inflexion points"), the lag offset and amplitude, and the lag-minus-flap phase.
     """
-    psi = steady.azimuth if azimuth is None else azimuth
+    psi = steady.azimuth
     b, x = np.degrees(steady.flap), np.degrees(steady.lag)
     off = 0.5 * (b.max() + b.min())
     crossings = []

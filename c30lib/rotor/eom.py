@@ -20,7 +20,7 @@ import math
 import numpy as np
 
 from .frames import air_in_hub, blade_axes, gravity_in_hub
-from .kernel import PARAMETERS, accelerations
+from .kernel import P, PARAMETERS, accelerations
 from .params import FlightCondition, RotorModel
 
 
@@ -65,8 +65,6 @@ class BladeEquations:
         self.omega = flight.rotor_speed
         self.e = b.hinge_offset
         self.inertia = np.array([b.inertia_x, b.inertia_y, b.inertia_z])
-        self.g_hub = gravity_in_hub(model.gravity, flight.shaft_tilt)
-        self.air_hub = air_in_hub(flight.airspeed, flight.disc_incidence, model.inflow)
         x = np.linspace(0.0, b.span, model.stations)
         w = np.full(model.stations, x[1] - x[0])
         w[0] = w[-1] = 0.5 * (x[1] - x[0])
@@ -74,6 +72,9 @@ class BladeEquations:
         self._wx = w * x
         self._half_rho_c = 0.5 * model.air.density * b.chord
         self.params = parameter_vector(model, flight)
+        # gravity and the air in hub coordinates, as the kernel's parameters hold them
+        self.g_hub = np.array([self.params[P["g_x"]], 0.0, self.params[P["g_z"]]])
+        self.air_hub = np.array([self.params[P["v_x"]], 0.0, self.params[P["v_z"]]])
 
     # --- geometry and kinematics ---------------------------------------------------------------
     def axes(self, t: float, y) -> dict[str, np.ndarray]:

@@ -194,9 +194,9 @@ def test_no_steady_state_is_flagged_not_returned_as_steady():
 
 
 def test_lock_number():
-    b = MODEL.blade
-    assert MODEL.lock_number == pytest.approx(1.225 * 1.8 * math.pi * b.chord * b.radius**4 / b.inertia_y)
-    assert MODEL.lock_number == pytest.approx(9.0, abs=0.05)
+    """rho a c R^4 / I with Table 4.2-4.3 and Table 3.1 values, I = m b^2 / 3 = 216.98 kg m^2: 9.006."""
+    assert MODEL.lock_number == pytest.approx(1.225 * 5.6549 * 0.279 * 5.639**4 / 216.98, rel=1e-4)
+    assert MODEL.lock_number == pytest.approx(9.006, abs=5e-4)
 
 
 # --- bad input ---------------------------------------------------------------------------------
