@@ -20,8 +20,22 @@ class SolverError(RuntimeError):
         self.time, self.solver_message = time, message
 
 
+class FlapLag:
+    """``flap`` and ``lag`` rows of a (4, n) ``state``: beta and xi [rad]."""
+
+    state: np.ndarray
+
+    @property
+    def flap(self) -> np.ndarray:
+        return self.state[0]
+
+    @property
+    def lag(self) -> np.ndarray:
+        return self.state[1]
+
+
 @dataclass(frozen=True)
-class TimeHistory:
+class TimeHistory(FlapLag):
     """A simulated time history.
 
     Attributes
@@ -43,14 +57,6 @@ class TimeHistory:
     @property
     def revolutions(self) -> np.ndarray:
         return self.azimuth / (2.0 * math.pi)
-
-    @property
-    def flap(self) -> np.ndarray:
-        return self.state[0]
-
-    @property
-    def lag(self) -> np.ndarray:
-        return self.state[1]
 
 
 def _check_revolutions(revolutions) -> float:

@@ -11,7 +11,7 @@ from . import kernel
 from .eom import BladeEquations
 from .harmonics import first_harmonic_phase, fourier_coefficients
 from .params import FlightCondition, RotorModel
-from .simulate import integrate
+from .simulate import FlapLag, integrate
 
 SAMPLES = 144  # per revolution, for the harmonics and the figures
 #: RK4 steps per revolution of the shooting map (a multiple of SAMPLES). The blade-element lift
@@ -27,7 +27,7 @@ class NotConvergedError(RuntimeError):
 
 
 @dataclass(frozen=True)
-class SteadyState:
+class SteadyState(FlapLag):
     """The steady periodic revolution.
 
     Attributes
@@ -60,14 +60,6 @@ class SteadyState:
     residual: float
     method: str
     jacobian: object = field(default=None, repr=False)  # of the one-revolution map, for warm starts
-
-    @property
-    def flap(self) -> np.ndarray:
-        return self.state[0]
-
-    @property
-    def lag(self) -> np.ndarray:
-        return self.state[1]
 
 
 def summarize(state: np.ndarray) -> tuple[dict, dict, float]:
